@@ -67,6 +67,19 @@ target_link_libraries(heartloop_ionic PUBLIC heartloop_io nlohmann_json::nlohman
 set_source_files_properties(solver/ep/ttp06_kernel.cc PROPERTIES
   COMPILE_OPTIONS "-O3;-march=native;-fno-math-errno")
 
+# RDQ18-ANN active force (paper Sec. 2.2.2); the weights ship in assets/.
+add_library(heartloop_activation STATIC
+  solver/activation/active_force_model.cc
+  solver/activation/activation_parameters.cc
+  solver/activation/calcium_transient.cc
+  solver/activation/rdq18_ann.cc)
+heartloop_setup_dealii_target(heartloop_activation)
+target_link_libraries(heartloop_activation heartloop_core)
+target_compile_definitions(heartloop_activation PRIVATE
+  HEARTLOOP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+set_source_files_properties(solver/activation/active_force_model.cc PROPERTIES
+  COMPILE_OPTIONS "-O3;-march=native;-fno-math-errno")
+
 add_library(heartloop_analysis STATIC solver/analysis/ventricle_biomarkers.cc)
 heartloop_setup_plain_target(heartloop_analysis)
 
@@ -120,6 +133,33 @@ add_library(heartloop_ep STATIC
 heartloop_setup_dealii_target(heartloop_ep)
 target_link_libraries(heartloop_ep heartloop_ionic heartloop_fibers heartloop_geometry heartloop_core)
 
+# Land et al. 2015 mechanics benchmark: beam and ellipsoid meshes, fibers, probes.
+# The benchmark driver (land2015_benchmark.cc) runs the mechanics solver.
+add_library(heartloop_land2015 STATIC
+  solver/mechanics/land2015_problems.cc
+  solver/mechanics/land2015_benchmark.cc)
+heartloop_setup_dealii_target(heartloop_land2015)
+target_link_libraries(heartloop_land2015 heartloop_mechanics heartloop_core)
+
+# Point-wise constitutive laws of the mechanics (Guccione, active stress).
+add_library(heartloop_mechanics_material STATIC
+  solver/mechanics/material_parameters.cc
+  solver/mechanics/guccione_material.cc
+  solver/mechanics/active_stress.cc
+  solver/mechanics/stress_indicators.cc)
+heartloop_setup_dealii_target(heartloop_mechanics_material)
+target_link_libraries(heartloop_mechanics_material heartloop_core)
+set_source_files_properties(solver/mechanics/guccione_material.cc solver/mechanics/active_stress.cc
+  PROPERTIES COMPILE_OPTIONS "-O3")
+
+# The tissue mechanics solver (paper Sec. 2.2.3, eq. (8), Appendix B).
+add_library(heartloop_mechanics STATIC
+  solver/mechanics/mechanics_parameters.cc
+  solver/mechanics/mechanics_solver.cc
+  solver/mechanics/nodal_fields.cc)
+heartloop_setup_dealii_target(heartloop_mechanics)
+target_link_libraries(heartloop_mechanics heartloop_mechanics_material heartloop_fibers heartloop_core)
+
 # ---- render (no solver, no deal.II) -----------------------------------------
 add_library(heartloop_render STATIC
   render/core/axis_ticks.cc
@@ -143,6 +183,9 @@ add_library(heartloop_app STATIC
   app/ep_parameters.cc
   app/fibers_command.cc
   app/heartloop_parameters.cc
+  app/land2015_command.cc
+  app/mechanics_command.cc
+  app/mechanics_run_parameters.cc
   app/mesh_command.cc
   app/niederer_command.cc
   app/params_command.cc
@@ -152,7 +195,8 @@ add_library(heartloop_app STATIC
   app/surface_figures.cc)
 heartloop_setup_dealii_target(heartloop_app)
 target_link_libraries(heartloop_app
-  heartloop_circulation heartloop_geometry heartloop_fibers heartloop_ep heartloop_analysis heartloop_render CLI11::CLI11
+  heartloop_circulation heartloop_geometry heartloop_fibers heartloop_ep heartloop_mechanics heartloop_land2015
+  heartloop_activation heartloop_analysis heartloop_render CLI11::CLI11
   nlohmann_json::nlohmann_json)
 
 add_executable(heartloop app/main.cc)

@@ -55,6 +55,10 @@ namespace app
     solver::fibers::FiberParameters::declare(prm);
     solver::ep::MonodomainParameters::declare(prm);
     EpRunParameters::declare(prm);
+    solver::mechanics::MechanicsParameters::declare(prm);
+    solver::activation::ActivationParameters::declare(prm);
+    solver::activation::CalciumTransient::declare(prm);
+    MechanicsRunParameters::declare(prm);
   }
 
   void
@@ -69,5 +73,13 @@ namespace app
     scene.parse(
       [this](dealii::ParameterHandler &prm) { electrophysiology.parse(prm); });
     scene.parse([this](dealii::ParameterHandler &prm) { ep_run.parse(prm); });
+    scene.parse(
+      [this](dealii::ParameterHandler &prm) { mechanics.parse(prm); });
+    scene.parse(
+      [this](dealii::ParameterHandler &prm) { activation.parse(prm); });
+    scene.parse(
+      [this](dealii::ParameterHandler &prm) { calcium_transient.parse(prm); });
+    scene.parse(
+      [this](dealii::ParameterHandler &prm) { mechanics_run.parse(prm); });
   }
 } // namespace app

@@ -3,12 +3,16 @@
 #pragma once
 
 #include "app/ep_parameters.h"
+#include "app/mechanics_run_parameters.h"
+#include "solver/activation/activation_parameters.h"
+#include "solver/activation/calcium_transient.h"
 #include "solver/circulation/circulation_parameters.h"
 #include "solver/core/scene.h"
 #include "solver/core/time_parameters.h"
 #include "solver/ep/monodomain_parameters.h"
 #include "solver/fibers/fiber_parameters.h"
 #include "solver/geometry/biventricle_parameters.h"
+#include "solver/mechanics/mechanics_parameters.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -45,6 +49,10 @@ namespace app
     solver::fibers::FiberParameters            fibers;
     solver::ep::MonodomainParameters           electrophysiology;
     EpRunParameters                            ep_run;
+    solver::mechanics::MechanicsParameters     mechanics;
+    solver::activation::ActivationParameters   activation;
+    solver::activation::CalciumTransient       calcium_transient;
+    MechanicsRunParameters                     mechanics_run;
 
     static void
     declare(dealii::ParameterHandler &prm);

@@ -4,6 +4,8 @@
 #include "app/ep_command.h"
 #include "app/exit_codes.h"
 #include "app/fibers_command.h"
+#include "app/land2015_command.h"
+#include "app/mechanics_command.h"
 #include "app/mesh_command.h"
 #include "app/niederer_command.h"
 #include "app/params_command.h"
@@ -28,22 +30,27 @@ main(int argc, char **argv)
   cli.set_version_flag("--version", "heartloop " HEARTLOOP_VERSION);
   cli.require_subcommand(1, 1);
 
-  app::RunOptions      run_options;
-  app::ParamsOptions   params_options;
-  app::CompareOptions  compare_options;
-  app::MeshOptions     mesh_options;
-  app::FibersOptions   fibers_options;
-  app::EpOptions       ep_options;
-  app::NiedererOptions niederer_options;
-  app::RenderOptions   render_options;
-  const CLI::App      *run     = app::add_run_command(cli, run_options);
-  const CLI::App      *params  = app::add_params_command(cli, params_options);
-  const CLI::App      *compare = app::add_compare_command(cli, compare_options);
-  const CLI::App      *mesh    = app::add_mesh_command(cli, mesh_options);
-  const CLI::App      *fibers  = app::add_fibers_command(cli, fibers_options);
-  const CLI::App      *ep      = app::add_ep_command(cli, ep_options);
+  app::RunOptions       run_options;
+  app::ParamsOptions    params_options;
+  app::CompareOptions   compare_options;
+  app::MeshOptions      mesh_options;
+  app::FibersOptions    fibers_options;
+  app::EpOptions        ep_options;
+  app::NiedererOptions  niederer_options;
+  app::Land2015Options  land2015_options;
+  app::RenderOptions    render_options;
+  app::MechanicsOptions mechanics_options;
+  const CLI::App       *run    = app::add_run_command(cli, run_options);
+  const CLI::App       *params = app::add_params_command(cli, params_options);
+  const CLI::App *compare      = app::add_compare_command(cli, compare_options);
+  const CLI::App *mesh         = app::add_mesh_command(cli, mesh_options);
+  const CLI::App *fibers       = app::add_fibers_command(cli, fibers_options);
+  const CLI::App *ep           = app::add_ep_command(cli, ep_options);
   const CLI::App *niederer = app::add_niederer_command(cli, niederer_options);
+  const CLI::App *land2015 = app::add_land2015_command(cli, land2015_options);
   const CLI::App *render   = app::add_render_command(cli, render_options);
+  const CLI::App *mechanics =
+    app::add_mechanics_command(cli, mechanics_options);
 
   // 2. Parse; a bad command line is bad input.
   try
@@ -87,6 +94,16 @@ main(int argc, char **argv)
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
       return app::niederer(niederer_options);
+    }
+  if (land2015->parsed())
+    {
+      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+      return app::land2015(land2015_options);
+    }
+  if (mechanics->parsed())
+    {
+      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+      return app::mechanics(mechanics_options);
     }
   if (params->parsed())
     return app::print_params(params_options);

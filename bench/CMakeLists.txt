@@ -17,3 +17,22 @@ target_link_libraries(heartloop_ionic_benchmarks heartloop_ionic benchmark::benc
 add_executable(monodomain_benchmark monodomain_benchmark.cc)
 heartloop_setup_dealii_target(monodomain_benchmark)
 target_link_libraries(monodomain_benchmark heartloop_ep benchmark::benchmark)
+
+# RDQ18-ANN forward Euler steps on 100k points:
+# ./build/bench/heartloop_activation_benchmarks
+add_executable(heartloop_activation_benchmarks activation_benchmark.cc)
+heartloop_setup_dealii_target(heartloop_activation_benchmarks)
+target_link_libraries(heartloop_activation_benchmarks heartloop_activation benchmark::benchmark_main)
+
+# Guccione and active stress, one quadrature point per call:
+# ./build/bench/heartloop_material_benchmarks
+add_executable(heartloop_material_benchmarks material_benchmark.cc)
+heartloop_setup_dealii_target(heartloop_material_benchmarks)
+target_link_libraries(heartloop_material_benchmarks heartloop_mechanics_material
+                      benchmark::benchmark_main)
+
+# Mechanics assembly and one Newton solve on a box (MPI, own main):
+# ./build/bench/mechanics_benchmark (or under mpirun -np 2).
+add_executable(mechanics_benchmark mechanics_benchmark.cc)
+heartloop_setup_dealii_target(mechanics_benchmark)
+target_link_libraries(mechanics_benchmark heartloop_mechanics benchmark::benchmark)

@@ -51,6 +51,14 @@ heartloop_unit_test(ep_tests
   SOURCES ep/ttp06_test.cc ep/ttp06_kernel_test.cc
   LIBRARIES heartloop_ionic)
 
+heartloop_unit_test(mechanics_material_tests DEALII ON
+  SOURCES mechanics/material_test.cc
+  LIBRARIES heartloop_mechanics_material)
+
+heartloop_unit_test(activation_tests DEALII ON
+  SOURCES activation/activation_test.cc
+  LIBRARIES heartloop_activation)
+
 heartloop_unit_test(render_tests
   SOURCES render/axis_ticks_test.cc render/image_comparison_test.cc
           render/figure_renderer_test.cc render/colormap_test.cc
@@ -88,6 +96,35 @@ add_test(NAME monodomain.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:monodomain_mpi_tests>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(monodomain.two_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Land 2015 benchmark geometry, fibers and probes; the same on two ranks.
+heartloop_unit_test(land2015_geometry_tests MPI
+  SOURCES mechanics/land2015_test.cc
+  LIBRARIES heartloop_land2015)
+add_test(NAME land2015_geometry.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:land2015_geometry_tests>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(land2015_geometry.two_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+heartloop_unit_test(mechanics_solver_tests MPI
+  SOURCES mechanics/mechanics_solver_test.cc
+  LIBRARIES heartloop_mechanics)
+add_test(NAME mechanics_solver.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:mechanics_solver_tests>)
+set_tests_properties(mechanics_solver.two_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Land 2015 Problem 1 on a coarse Q2 beam (regression band, scenes); the
+# same on two ranks, where it also compares all ranks against one.
+heartloop_unit_test(land2015_benchmark_tests MPI
+  SOURCES mechanics/land2015_benchmark_test.cc
+  LIBRARIES heartloop_land2015 heartloop_mechanics)
+add_test(NAME land2015_benchmark.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:land2015_benchmark_tests>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(land2015_benchmark.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 add_subdirectory(cli)

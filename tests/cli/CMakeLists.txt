@@ -24,7 +24,7 @@ endfunction()
 
 heartloop_cli_test(version EXIT 0 ARGS --version STDOUT "^heartloop [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 heartloop_cli_test(help EXIT 0 ARGS --help STDOUT "Exit codes: 0 success, 1 run failure, 2 bad input")
-foreach(command run params compare mesh fibers render ep niederer)
+foreach(command run params compare mesh fibers render ep niederer mechanics)
   heartloop_cli_test(help_${command} EXIT 0 ARGS ${command} --help STDOUT "Usage:.*${command}")
 endforeach()
 heartloop_cli_test(no_command EXIT 2 ARGS STDERR "heartloop: error:")
@@ -134,6 +134,29 @@ heartloop_cli_test(niederer_coarsest EXIT 0
 heartloop_cli_test(niederer_bad_dx EXIT 2 ONE_LINE
   ARGS niederer scenes/niederer_slab.prm --dx 0.4 --out ${WORK}/niederer_bad
   STDERR "entry 'niederer/dx': 0.4 mm must divide" ABSENT ${WORK}/niederer_bad)
+
+# Mechanics: bad material constants and active-stress proportions are bad
+# input; a Newton that cannot converge is a run failure that says where and
+# keeps the last converged state; one small inflation step succeeds.
+heartloop_cli_test(mechanics_bad_material EXIT 2 ONE_LINE
+  ARGS mechanics scenes/biv_passive_inflation.prm --out ${WORK}/mech_bad_a
+       --set "mechanics/material/a=0"
+  STDERR "entry 'mechanics/material/a': must be positive" ABSENT ${WORK}/mech_bad_a)
+heartloop_cli_test(mechanics_bad_proportions EXIT 2 ONE_LINE
+  ARGS mechanics scenes/biv_passive_inflation.prm --out ${WORK}/mech_bad_n
+       --set "mechanics/active stress/n_f=1.5" --set "mechanics/active stress/n_n=0.6"
+  STDERR "entry 'mechanics/active stress/n_f': n_f . n_s . n_n must lie in .0, 2"
+  ABSENT ${WORK}/mech_bad_n)
+heartloop_cli_test(mechanics_newton_diverges EXIT 1
+  ARGS mechanics scenes/biv_passive_inflation.prm --out ${WORK}/mech_diverge
+       --set "mechanics run/load steps=1" --set "mechanics/newton/max iterations=1"
+  STDERR "run failed: mechanics: Newton did not converge at t = 0 s after 1 iterations.*inflation ramp"
+  PRESENT ${WORK}/mech_diverge/vtu/mechanics_failed.vtu)
+heartloop_cli_test(mechanics_one_inflation_step EXIT 0
+  ARGS mechanics scenes/biv_passive_inflation.prm --out ${WORK}/mech_inflate
+       --set "mechanics run/load steps=1" --set "mechanics run/lv pressure=2"
+       --set "mechanics run/rv pressure=1"
+  STDOUT "mech_inflate\n$" PRESENT ${WORK}/mech_inflate/plots/edpvr.png)
 
 heartloop_cli_test(params EXIT 0 ARGS params
   STDOUT "set heartbeat period = 0.8\n.*# unit: mmHg s/mL; default: 0.0075")

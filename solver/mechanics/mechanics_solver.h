@@ -1,0 +1,338 @@
+// Finite-strain tissue mechanics (paper Sec. 2.2.3, eqs. (Mec1)-(Mec5),
+// eq. (8)): Q1 or Q2 displacement on a distributed hexahedral mesh, Guccione
+// passive law plus orthotropic active stress, pericardial Robin condition,
+// follower endocardial pressures, the energy-consistent base condition, and
+// Newton's method with the consistent tangent, GMRES and AMG (Trilinos).
+#pragma once
+
+#include "solver/mechanics/active_stress.h"
+#include "solver/mechanics/guccione_material.h"
+#include "solver/mechanics/material_frame.h"
+#include "solver/mechanics/mechanics_parameters.h"
+
+#include <deal.II/base/point.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <array>
+#include <functional>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+class Epetra_MultiVector;
+
+namespace solver::fibers
+{
+  struct FiberField;
+}
+
+namespace solver::mechanics
+{
+  /// Which boundary ids carry which condition (an id may appear once).
+  struct MechanicsBoundaries
+  {
+    std::vector<dealii::types::boundary_id> clamped;        ///< d = 0
+    std::vector<dealii::types::boundary_id> epicardium;     ///< Robin (Mec2)
+    std::vector<dealii::types::boundary_id> lv_endocardium; ///< p_LV (Mec3)
+    std::vector<dealii::types::boundary_id> rv_endocardium; ///< p_RV (Mec4)
+    std::vector<dealii::types::boundary_id> base; ///< energy-consistent (Mec5)
+
+    /// The biventricle of solver/geometry: epicardium 0, LV 1, RV 2 and 3,
+    /// base 4; nothing clamped.
+    static MechanicsBoundaries
+    biventricle();
+  };
+
+  /// One Newton solve: the residual norm before each iteration and after the
+  /// last, the GMRES iterations and line-search step of each iteration.
+  struct NewtonReport
+  {
+    std::vector<double>   residual_norms;
+    std::vector<unsigned> linear_iterations;
+    std::vector<double>   step_lengths;
+    unsigned              iterations = 0;
+    bool                  converged  = false;
+    double                wall_time  = 0; ///< [s]
+    /// Wall time split [s]: assembly (residual and tangent, line search
+    /// included), AMG set-up, GMRES.
+    double assembly_time = 0, preconditioner_time = 0, linear_solve_time = 0;
+  };
+
+  /// Newton did not converge: where and when, for the one-line message.
+  class NewtonDivergence : public std::runtime_error
+  {
+  public:
+    NewtonDivergence(const std::string &message, NewtonReport failed)
+        : std::runtime_error(message)
+        , report(std::move(failed))
+    {
+    }
+    NewtonReport report;
+  };
+
+  /**
+   * Solves, at each time step t^{n+1} (paper eq. (8), BDF1),
+   * \f[ \frac{\rho_s}{\Delta t^2}\mathcal M(\mathbf d^{n+1}-2\mathbf d^n
+   *     +\mathbf d^{n-1}) + \mathbf S(\mathbf d^{n+1},T_a^{n+1})
+   *     + \mathcal G\mathbf d^{n+1}+\frac1{\Delta t}\mathcal F(\mathbf
+   *     d^{n+1}-\mathbf d^n) = \sum_k p_k\mathbf P_k(\mathbf d^{n+1}), \f]
+   * with \f$\mathbf P=\partial\mathcal W/\partial\mathbf F+\mathbf
+   * P_{act}\f$ (eq. (3)), the epicardial springs \f$\mathcal G\f$ and
+   * dashpots \f$\mathcal F\f$ acting against the displacement (restoring),
+   * the follower pressure \f$-p_kJ\mathbf F^{-T}\mathbf N\f$ on each
+   * endocardium and on the base the traction
+   * \f[ \mathbf P\mathbf N = |J\mathbf F^{-T}\mathbf N|\sum_k p_k w_k
+   *     \frac{\int_{\Gamma^{endo}_k}J\mathbf F^{-T}\mathbf N}
+   *          {\int_{\Gamma^{base}}w_k|J\mathbf F^{-T}\mathbf N|}, \f]
+   * w_LV = w, w_RV = 1 - w (Appendix B). In quasi-static mode the mass and
+   * dashpot terms are dropped.
+   *
+   * Newton's tangent is exact: the cell and face terms are linearized by
+   * hand (checked against Sacado in the tests), and the global integrals of
+   * the base traction give a rank-8 correction applied matrix-free inside
+   * GMRES, preconditioned by AMG of the sparse part
+   * (BaseConditionParameters::Linearization::exact); or that correction is
+   * left out (frozen).
+   *
+   * Data at quadrature points (fibers, xi_hat, T_a) are indexed by
+   * quadrature_index(): the locally owned cells in triangulation order, n_q
+   * points each.
+   *
+   * Units SI: m, Pa, s, N.
+   */
+  class MechanicsSolver
+  {
+  public:
+    using Vector = dealii::TrilinosWrappers::MPI::Vector;
+
+    MechanicsSolver(
+      const MechanicsParameters                             &parameters,
+      const dealii::parallel::distributed::Triangulation<3> &triangulation,
+      const MechanicsBoundaries                             &boundaries);
+    ~MechanicsSolver();
+
+    /// Material frames and the weight w = xi_hat of the base condition from
+    /// functions of the reference position (benchmarks). An empty @p xi_hat
+    /// means xi_hat = 1 (all LV).
+    void
+    set_material_frames(
+      const std::function<MaterialFrame(const dealii::Point<3> &)> &frame,
+      const std::function<double(const dealii::Point<3> &)> &xi_hat = {});
+
+    /// Material frames and xi_hat interpolated from a generated fiber field
+    /// on the same triangulation (Q1 nodal values, renormalized and made
+    /// orthonormal at each quadrature point).
+    void
+    set_material_frames(const fibers::FiberField &fibers);
+
+    /// Endocardial pressures for the next solve [Pa].
+    void
+    set_pressures(double lv_pressure, double rv_pressure);
+
+    /// T_a at every local quadrature point [Pa], for the next solve.
+    std::vector<double> &
+    active_tension()
+    {
+      return active_tension_;
+    }
+
+    /// sqrt(I4f) = |F f0| at every local quadrature point of the current
+    /// displacement (SL = SL_0 sqrt(I4f), paper Sec. 2.2.2).
+    std::vector<double>
+    fiber_stretch() const;
+
+    /// xi_hat at every local quadrature point.
+    const std::vector<double> &
+    quadrature_xi_hat() const
+    {
+      return xi_hat_;
+    }
+
+    /// Number of local quadrature points (the size of the vectors above).
+    unsigned
+    n_quadrature_points() const
+    {
+      return active_tension_.size();
+    }
+
+    /// One BDF1 step of size @p time_step [s] (quasi-static: a static solve
+    /// with the current loads); on success the history moves on.
+    /// @throws NewtonDivergence, leaving the last accepted state in place.
+    NewtonReport
+    solve_step(double time_step);
+
+    /// Static equilibrium with the current loads (no inertia, no dashpots),
+    /// from the current displacement; sets d^n = d^{n-1} to the result.
+    NewtonReport
+    solve_static();
+
+    /// Ramps the pressures linearly from the current ones to the given ones
+    /// in @p n_steps static solves, halving a load step that fails (at most
+    /// 6 times). Calls @p after_step (if given) after every accepted step.
+    std::vector<NewtonReport>
+    ramp_pressures(double                                     lv_pressure,
+                   double                                     rv_pressure,
+                   unsigned                                   n_steps,
+                   const std::function<void(double, double)> &after_step = {});
+
+    /// The displacement d^n (ghosted).
+    const Vector &
+    displacement() const
+    {
+      return displacement_;
+    }
+
+    /// Replaces d^n and d^{n-1} (e.g. the end-diastolic state).
+    void
+    set_displacement(const Vector &displacement);
+
+    const dealii::DoFHandler<3> &
+    dof_handler() const
+    {
+      return dof_handler_;
+    }
+
+    const dealii::Mapping<3> &
+    mapping() const
+    {
+      return *mapping_;
+    }
+
+    const MechanicsParameters &
+    parameters() const
+    {
+      return parameters_;
+    }
+
+    /// Resultant forces of the current state [N]: the pressure loads
+    /// \f$-p_k\int J\mathbf F^{-T}\mathbf N\f$ on each endocardium and the
+    /// base traction (their sum vanishes, Appendix B).
+    struct Resultants
+    {
+      dealii::Tensor<1, 3> lv_pressure;
+      dealii::Tensor<1, 3> rv_pressure;
+      dealii::Tensor<1, 3> base;
+    };
+    Resultants
+    resultant_forces() const;
+
+    /// R(u) (owned entries; zero at clamped dofs), without (@p dynamic
+    /// false) or with the inertia and dashpot terms. For tests.
+    Vector
+    residual_at(const Vector &u, bool dynamic = false);
+
+    /// The Newton tangent at @p u (with its low-rank part) times
+    /// @p direction. For tests against finite differences of residual_at().
+    Vector
+    tangent_times(const Vector &u,
+                  const Vector &direction,
+                  bool          dynamic = false);
+
+    /// sum_i R_i e_{c_i} at the current displacement, the net external force
+    /// on the body [N]. Without springs and clamps it vanishes at any state
+    /// (momentum balance of the pressure and base tractions, Appendix B).
+    dealii::Tensor<1, 3>
+    net_residual_force();
+
+    /// Cell averages on the locally owned cells (in active cell order; zero
+    /// elsewhere) of J, T_a and the stress indicators S_ff, S_ss, S_nn
+    /// (paper Sec. 4.3) [-, Pa, Pa, Pa, Pa].
+    struct CellFields
+    {
+      dealii::Vector<float> jacobian, active_tension, s_ff, s_ss, s_nn;
+    };
+    CellFields
+    cell_fields() const;
+
+    /// Writes the displacement, |d| and the cell fields to one .vtu file at
+    /// @p path (all ranks write into it; it appears whole, by a rename).
+    void
+    write_vtu(const std::string &path) const;
+
+    /// Index of quadrature point @p q of a locally owned cell.
+    unsigned
+    quadrature_index(
+      const dealii::TriaActiveIterator<dealii::DoFCellAccessor<3, 3, false>>
+              &cell,
+      unsigned q) const
+    {
+      return cell_offset_[cell->active_cell_index()] + q;
+    }
+
+  private:
+    struct BaseIntegrals;
+
+    void
+    setup_system();
+
+    /// Residual (and, with @p assemble_matrix, the tangent and its low-rank
+    /// part) at @p u. Returns false when J <= 0 at a quadrature point.
+    bool
+    assemble(const Vector &u, bool assemble_matrix, bool dynamic);
+
+    BaseIntegrals
+    base_integrals(const Vector &u) const;
+
+    /// GMRES iterations; adds the set-up and solve times to @p report.
+    unsigned
+    solve_linear(Vector &increment, NewtonReport &report);
+
+    NewtonReport
+    newton(bool dynamic);
+
+    MechanicsParameters                                    parameters_;
+    const dealii::parallel::distributed::Triangulation<3> &triangulation_;
+    MechanicsBoundaries                                    boundaries_;
+    GuccioneMaterial                                       material_;
+    ActiveStress                                           active_stress_;
+
+    dealii::FESystem<3>                    fe_;
+    std::unique_ptr<dealii::MappingQ<3>>   mapping_;
+    dealii::DoFHandler<3>                  dof_handler_;
+    dealii::IndexSet                       locally_relevant_;
+    dealii::AffineConstraints<double>      constraints_;
+    dealii::TrilinosWrappers::SparseMatrix tangent_;
+    Vector                                 residual_;
+    Vector                                 displacement_;       ///< d^n
+    Vector                                 old_displacement_;   ///< d^{n-1}
+    Vector                                 trial_displacement_; ///< d^{n+1}
+
+    /// The rank-8 part of the tangent: sum_r coefficients[r] * left[r]
+    /// right[r]^T.
+    std::vector<Vector> low_rank_left_, low_rank_right_;
+    std::vector<double> low_rank_coefficients_;
+
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> preconditioner_;
+    std::unique_ptr<dealii::SolverControl>                     direct_control_;
+    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect>    direct_solver_;
+    bool     reuse_preconditioner_   = false;
+    unsigned fresh_gmres_iterations_ = 0; ///< right after the last set-up
+    unsigned last_gmres_iterations_  = 0;
+    /// Near-null space of the AMG (kept alive while ML refers to it) and
+    /// the centre of its rotations (the mesh's bounding-box centre).
+    std::unique_ptr<Epetra_MultiVector> rigid_body_modes_;
+    dealii::Point<3>                    rigid_body_centre_;
+
+    std::vector<unsigned>      cell_offset_; ///< by active cell index
+    std::vector<MaterialFrame> frames_;
+    std::vector<double>        xi_hat_;
+    std::vector<double>        active_tension_;
+    /// Weight w at the quadrature points of each base face, keyed by
+    /// active_cell_index * 6 + face number.
+    std::map<unsigned, std::vector<double>> base_weights_;
+
+    double lv_pressure_ = 0, rv_pressure_ = 0, time_step_ = 1;
+    double time_ = 0;
+  };
+} // namespace solver::mechanics

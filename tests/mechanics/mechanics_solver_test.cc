@@ -1,0 +1,367 @@
+// The assembled mechanics (solver/mechanics/mechanics_solver.h) on small
+// boxes: the Newton tangent against central differences of the residual
+// (with the base condition's global integrals), momentum balance of the
+// pressure and base tractions, a uniform-stretch patch test, zero residual
+// for a rigid rotation, and a clamped block under pressure that converges
+// quadratically. Runs on 1 and 2 ranks.
+#include "solver/mechanics/mechanics_solver.h"
+
+#include <deal.II/base/function.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+  using namespace solver::mechanics;
+  using dealii::Point;
+  using dealii::Tensor;
+
+  /// Box faces (colorize): 0 x = 0, 1 x = L, 2 y = 0, 3 y = L, 4 z = 0, 5 z =
+  /// L.
+  void
+  make_box(dealii::parallel::distributed::Triangulation<3> &tria,
+           const unsigned                                   n,
+           const bool                                       distort)
+  {
+    dealii::GridGenerator::subdivided_hyper_cube(tria, n, 0.0, 0.01, true);
+    if (distort)
+      dealii::GridTools::transform(
+        [](const Point<3> &p) {
+          return Point<3>(p[0] + 0.1 * p[1] * p[1] / 0.01,
+                          p[1] + 0.05 * std::sin(100 * p[2]) * 0.01,
+                          p[2] + 0.1 * p[0]);
+        },
+        tria);
+  }
+
+  MaterialFrame
+  tilted_frame(const Point<3> &x)
+  {
+    const double a = 0.3 + 40 * x[2];
+    Tensor<1, 3> f({std::cos(a), std::sin(a), 0.2});
+    f /= f.norm();
+    Tensor<1, 3> s({-std::sin(a), std::cos(a), 0.0});
+    s -= (s * f) * f;
+    s /= s.norm();
+    return {f, s, dealii::cross_product_3d(f, s)};
+  }
+
+  /// A smooth displacement of a few per cent strain [m].
+  class WavyDisplacement : public dealii::Function<3>
+  {
+  public:
+    WavyDisplacement()
+        : dealii::Function<3>(3)
+    {
+    }
+    double
+    value(const Point<3> &p, const unsigned c) const override
+    {
+      const double k = 100;
+      return 2e-4 * std::sin(k * p[(c + 1) % 3] + c) +
+             1e-4 * std::cos(k * p[c] * 0.7);
+    }
+  };
+
+  /// A second smooth vector field, the direction of the derivative.
+  class CosineField : public dealii::Function<3>
+  {
+  public:
+    CosineField()
+        : dealii::Function<3>(3)
+    {
+    }
+    double
+    value(const Point<3> &p, const unsigned c) const override
+    {
+      return std::cos(150 * p[c] + 0.3 * c) * std::cos(90 * p[(c + 2) % 3]);
+    }
+  };
+
+  /// The interpolant of @p u, on the locally owned dofs.
+  MechanicsSolver::Vector
+  interpolate_owned(const MechanicsSolver &solver, const dealii::Function<3> &u)
+  {
+    MechanicsSolver::Vector owned(solver.dof_handler().locally_owned_dofs(),
+                                  MPI_COMM_WORLD);
+    dealii::VectorTools::interpolate(solver.mapping(),
+                                     solver.dof_handler(),
+                                     u,
+                                     owned);
+    return owned;
+  }
+
+  MechanicsSolver::Vector
+  ghosted(const MechanicsSolver &solver, const MechanicsSolver::Vector &owned)
+  {
+    MechanicsSolver::Vector result(solver.displacement());
+    result = owned;
+    return result;
+  }
+
+  /// The interpolant of @p u with ghost entries (what the solver reads).
+  MechanicsSolver::Vector
+  interpolate(const MechanicsSolver &solver, const dealii::Function<3> &u)
+  {
+    return ghosted(solver, interpolate_owned(solver, u));
+  }
+
+  /// The relative difference between the tangent applied to a direction and
+  /// central differences of the residual along it.
+  double
+  tangent_error(MechanicsSolver &solver, const bool dynamic)
+  {
+    const MechanicsSolver::Vector u_owned =
+      interpolate_owned(solver, WavyDisplacement());
+    MechanicsSolver::Vector direction =
+      interpolate_owned(solver, CosineField());
+    direction *= 1e-4;
+    const MechanicsSolver::Vector Kd =
+      solver.tangent_times(ghosted(solver, u_owned), direction, dynamic);
+    const double            h = 1e-6;
+    MechanicsSolver::Vector shifted(u_owned);
+    shifted.add(h, direction);
+    MechanicsSolver::Vector fd =
+      solver.residual_at(ghosted(solver, shifted), dynamic);
+    shifted.add(-2 * h, direction);
+    fd.add(-1, solver.residual_at(ghosted(solver, shifted), dynamic));
+    fd /= 2 * h;
+    fd.add(-1, Kd);
+    return fd.l2_norm() / Kd.l2_norm();
+  }
+
+  MechanicsParameters
+  test_parameters(const unsigned degree)
+  {
+    MechanicsParameters p = MechanicsParameters::defaults();
+    p.degree              = degree;
+    // Stiffer springs than the paper's, so that they matter on a 1 cm box.
+    p.pericardium = {2e6, 2e5, 2e4, 2e3};
+    return p;
+  }
+
+  class TangentTest
+      : public ::testing::TestWithParam<std::tuple<unsigned, bool>>
+  {
+  };
+
+  TEST_P(TangentTest, MatchesCentralDifferencesOfTheResidual)
+  {
+    const auto [degree, dynamic] = GetParam();
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 2, true);
+    MechanicsParameters p = test_parameters(degree);
+    p.quasi_static        = !dynamic;
+    // x = 0 is the base, z = 0 the "LV", z = L the "RV", y = 0 epicardium.
+    MechanicsSolver solver(p, tria, {{}, {2}, {4}, {5}, {0}});
+    solver.set_material_frames(tilted_frame, [](const Point<3> &x) {
+      return 0.5 + 30 * x[1];
+    });
+    solver.set_pressures(2e3, 7e2);
+    for (double &T : solver.active_tension())
+      T = 5e4;
+    if (dynamic)
+      {
+        // A nonzero history, so that inertia and dashpots are exercised.
+        solver.set_displacement(interpolate(solver, WavyDisplacement()));
+        solver.solve_step(1e-3);
+      }
+
+    const double error = tangent_error(solver, dynamic);
+    RecordProperty("relative_error", ::testing::PrintToString(error));
+    EXPECT_LT(error, 1e-6) << "degree " << degree << " dynamic " << dynamic;
+  }
+
+  INSTANTIATE_TEST_SUITE_P(DegreesAndInertia,
+                           TangentTest,
+                           ::testing::Combine(::testing::Values(1u, 2u),
+                                              ::testing::Bool()));
+
+  TEST(MechanicsSolver, FrozenBaseTangentMissesOnlyTheGlobalPart)
+  {
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 2, true);
+    MechanicsParameters p = test_parameters(1);
+    p.quasi_static        = true;
+    p.base.linearization  = BaseConditionParameters::Linearization::frozen;
+    MechanicsSolver solver(p, tria, {{}, {2}, {4}, {5}, {0}});
+    solver.set_material_frames(tilted_frame);
+    solver.set_pressures(2e3, 7e2);
+    const double error = tangent_error(solver, false);
+    // The approximation is visible (so the exact test above is not vacuous)
+    // but small: the global integrals change little with d.
+    EXPECT_GT(error, 1e-6);
+    EXPECT_LT(error, 0.5);
+  }
+
+  TEST(MechanicsSolver, PressureAndBaseForcesBalanceAtAnyState)
+  {
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 3, true);
+    for (const auto distribution :
+         {BaseConditionParameters::Distribution::uniform,
+          BaseConditionParameters::Distribution::per_base,
+          BaseConditionParameters::Distribution::weighted})
+      {
+        MechanicsParameters p = test_parameters(1);
+        p.pericardium         = {0, 0, 0, 0};
+        p.base.distribution   = distribution;
+        MechanicsSolver solver(p, tria, {{}, {}, {4}, {5}, {0}});
+        solver.set_material_frames(tilted_frame, [](const Point<3> &x) {
+          return 100 * x[1];
+        });
+        solver.set_pressures(1.6e4, 4e3);
+        for (double &T : solver.active_tension())
+          T = 8e4;
+        solver.set_displacement(interpolate(solver, WavyDisplacement()));
+        const MechanicsSolver::Resultants forces = solver.resultant_forces();
+        const Tensor<1, 3>                sum =
+          forces.lv_pressure + forces.rv_pressure + forces.base;
+        const double scale =
+          forces.lv_pressure.norm() + forces.rv_pressure.norm();
+        EXPECT_LT(sum.norm(), 1e-12 * scale);
+        // The assembled residual: internal forces sum to zero by the
+        // partition of unity, so what remains is the net external force.
+        EXPECT_LT(solver.net_residual_force().norm(), 1e-10 * scale);
+      }
+  }
+
+  /// u = (F - I) X for a constant F.
+  class HomogeneousDisplacement : public dealii::Function<3>
+  {
+  public:
+    explicit HomogeneousDisplacement(const Tensor<2, 3> &F)
+        : dealii::Function<3>(3)
+        , F_(F)
+    {
+    }
+    double
+    value(const Point<3> &p, const unsigned c) const override
+    {
+      return (F_ * Tensor<1, 3>(p))[c] - p[c];
+    }
+
+  private:
+    Tensor<2, 3> F_;
+  };
+
+  TEST(MechanicsSolver, RigidRotationHasZeroResidual)
+  {
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 2, true);
+    MechanicsParameters p = test_parameters(2);
+    p.pericardium         = {0, 0, 0, 0};
+    MechanicsSolver solver(p, tria, {});
+    solver.set_material_frames(tilted_frame);
+    const double                  a = 0.7, b = -0.4;
+    const Tensor<2, 3>            Rz({{std::cos(a), -std::sin(a), 0},
+                                      {std::sin(a), std::cos(a), 0},
+                                      {0, 0, 1}});
+    const Tensor<2, 3>            Rx({{1, 0, 0},
+                                      {0, std::cos(b), -std::sin(b)},
+                                      {0, std::sin(b), std::cos(b)}});
+    const MechanicsSolver::Vector u =
+      interpolate(solver, HomogeneousDisplacement(Rz * Rx));
+    // Scale: the residual of a 1 % stretch.
+    const Tensor<2, 3> stretch({{1.01, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+    const double       scale =
+      solver.residual_at(interpolate(solver, HomogeneousDisplacement(stretch)))
+        .l2_norm();
+    EXPECT_LT(solver.residual_at(u).l2_norm(), 1e-10 * scale);
+  }
+
+  TEST(MechanicsSolver, UniformStretchIsInInteriorEquilibrium)
+  {
+    // A homogeneous deformation has constant P, so every interior node is
+    // in equilibrium (the patch test); the boundary residual is P N.
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 3, true);
+    MechanicsParameters p = test_parameters(1);
+    p.pericardium         = {0, 0, 0, 0};
+    MechanicsSolver solver(p, tria, {});
+    solver.set_material_frames([](const Point<3> &) {
+      return MaterialFrame{Tensor<1, 3>({1, 0, 0}),
+                           Tensor<1, 3>({0, 1, 0}),
+                           Tensor<1, 3>({0, 0, 1})};
+    });
+    for (double &T : solver.active_tension())
+      T = 3e4;
+    const Tensor<2, 3> F({{1.1, 0.02, 0}, {0, 0.95, 0.01}, {0.03, 0, 0.97}});
+    const MechanicsSolver::Vector R =
+      solver.residual_at(interpolate(solver, HomogeneousDisplacement(F)));
+    // Interior dofs: not on any boundary face.
+    std::vector<bool> on_boundary(solver.dof_handler().n_dofs(), false);
+    std::vector<dealii::types::global_dof_index> dofs(
+      solver.dof_handler().get_fe().n_dofs_per_face());
+    for (const auto &cell : solver.dof_handler().active_cell_iterators())
+      if (!cell->is_artificial())
+        for (const unsigned f : cell->face_indices())
+          if (cell->at_boundary(f))
+            {
+              cell->face(f)->get_dof_indices(dofs);
+              for (const auto d : dofs)
+                on_boundary[d] = true;
+            }
+    double interior = 0, boundary = 0;
+    for (const auto i : solver.dof_handler().locally_owned_dofs())
+      (on_boundary[i] ? boundary : interior) =
+        std::max(on_boundary[i] ? boundary : interior, std::abs(R[i]));
+    interior = dealii::Utilities::MPI::max(interior, MPI_COMM_WORLD);
+    boundary = dealii::Utilities::MPI::max(boundary, MPI_COMM_WORLD);
+    EXPECT_GT(boundary, 0);
+    EXPECT_LT(interior, 1e-10 * boundary);
+  }
+
+  TEST(MechanicsSolver, ClampedBlockUnderPressureConvergesQuadratically)
+  {
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 3, false);
+    MechanicsParameters p = test_parameters(1);
+    p.quasi_static        = true;
+    MechanicsSolver solver(p, tria, {{0}, {}, {5}, {}, {}});
+    solver.set_material_frames(tilted_frame);
+    for (double &T : solver.active_tension())
+      T = 2e3;
+    const std::vector<NewtonReport> reports = solver.ramp_pressures(1e3, 0, 2);
+    ASSERT_EQ(reports.size(), 2u);
+    for (const NewtonReport &report : reports)
+      {
+        EXPECT_TRUE(report.converged);
+        EXPECT_LE(report.iterations, 8u);
+        // Quadratic: the last residual reductions are faster than linear.
+        const auto &r = report.residual_norms;
+        ASSERT_GE(r.size(), 3u);
+        const std::size_t n = r.size();
+        EXPECT_LT(r[n - 1] / r[n - 2], 0.1 * (r[n - 2] / r[n - 3]) + 1e-6);
+      }
+  }
+
+  TEST(MechanicsSolver, DivergenceIsReportedWithTime)
+  {
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 2, false);
+    MechanicsParameters p   = test_parameters(1);
+    p.quasi_static          = true;
+    p.newton.max_iterations = 1;
+    MechanicsSolver solver(p, tria, {{0}, {}, {5}, {}, {}});
+    solver.set_material_frames(tilted_frame);
+    solver.set_pressures(5e4, 0);
+    try
+      {
+        solver.solve_static();
+        FAIL() << "expected NewtonDivergence";
+      }
+    catch (const NewtonDivergence &error)
+      {
+        EXPECT_NE(std::string(error.what()).find("t = 0 s"), std::string::npos)
+          << error.what();
+        EXPECT_EQ(error.report.iterations, 1u);
+      }
+  }
+} // namespace
