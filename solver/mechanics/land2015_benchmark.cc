@@ -2,6 +2,10 @@
 // probes of the final state.
 #include "solver/mechanics/land2015_benchmark.h"
 
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+
 #include "solver/core/input_error.h"
 #include "solver/mechanics/land2015_problems.h"
 #include "solver/mechanics/mechanics_solver.h"
@@ -98,8 +102,8 @@ namespace solver::mechanics::land2015
                const MPI_Comm      communicator,
                const std::string  &vtu_file)
   {
-    const auto                start = std::chrono::steady_clock::now();
-    const MechanicsParameters parameters =
+    const auto          start = std::chrono::steady_clock::now();
+    MechanicsParameters parameters =
       land2015_parameters(benchmark_case.problem,
                           benchmark_case.bulk_modulus,
                           benchmark_case.degree);
@@ -131,7 +135,14 @@ namespace solver::mechanics::land2015
       }
     result.n_cells = triangulation.n_global_active_cells();
 
-    // 2. Solver and fibers.
+    // 2. Solver and fibers. The sparse LU is for small problems; above
+    //    max_direct_dofs its fill-in costs more than AMG's iterations.
+    {
+      dealii::DoFHandler<3> counter(triangulation);
+      counter.distribute_dofs(
+        dealii::FESystem<3>(dealii::FE_Q<3>(benchmark_case.degree), 3));
+      parameters.newton.direct_solver = counter.n_dofs() <= max_direct_dofs;
+    }
     MechanicsSolver solver(parameters, triangulation, boundaries);
     solver.set_material_frames(beam ? beam_material_frame
                                     : ellipsoid_material_frame);

@@ -14,6 +14,12 @@
 
 namespace solver::mechanics::land2015
 {
+  /// Runs up to this many displacement dofs precondition GMRES with a
+  /// sparse LU of the tangent (newton/linear solver = direct), larger ones
+  /// with AMG: near incompressibility AMG needs hundreds of iterations, but
+  /// the LU's fill-in grows faster than the problem.
+  constexpr unsigned max_direct_dofs = 40000;
+
   /// One run of the benchmark: which problem, on which mesh, with which
   /// element and bulk modulus, in how many load steps.
   struct Land2015Case
