@@ -245,10 +245,12 @@ namespace app
             "epicardium free, no base condition. Nothing is tuned to the "
             "published values; these are not reproduced here. kappa is the "
             "bulk modulus of kappa/2 (J - 1) ln J.\n\n"
-            "Epicardial line points lie on the true ellipsoid, up to the "
-            "chord sag outside the trilinear mesh; they take the "
+            "Apex and line points lie on the true ellipsoid surfaces, up to "
+            "the chord sag outside the trilinear mesh; they take the "
             "displacement of the nearest mesh point within "
-            "ProbeOptions::max_distance_outside = 1.5 mm * 4^(2 - r).\n\n";
+            "ProbeOptions::max_distance_outside = 1.5 mm * 4^max(0, 2 - r) "
+            "(from r = 3 on, 1.5 mm: points of the r = 3 mesh lie farther than "
+            "0.375 mm from the exact surface).\n\n";
       for (const unsigned problem : options.problems)
         {
           const bool beam = problem == 1;

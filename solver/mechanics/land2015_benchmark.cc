@@ -205,8 +205,12 @@ namespace solver::mechanics::land2015
                                       options);
     };
     result.epicardial_probe_tolerance =
-      beam ? 0 : 1.5e-3 * std::pow(4.0, 2.0 - benchmark_case.refinement);
-    const ProbeOptions inside{}, epicardial{result.epicardial_probe_tolerance};
+      beam ? 0
+           : 1.5e-3 *
+               std::pow(4.0, std::max(0.0, 2.0 - benchmark_case.refinement));
+    // Both ellipsoid surfaces are curved: a point of the exact surface can lie
+    // just outside the (multi)linear mesh, on either side of the wall.
+    const ProbeOptions inside{}, surface{result.epicardial_probe_tolerance};
     if (beam)
       {
         result.probes.name      = "tip";
@@ -220,13 +224,13 @@ namespace solver::mechanics::land2015
       {
         result.probes.name      = "endocardial apex, epicardial apex";
         result.probes.reference = {endocardial_apex(), epicardial_apex()};
-        probe(result.probes, inside);
+        probe(result.probes, surface);
         result.lines.push_back(
           {"endocardium", ellipsoid_line(0, n_line_points), {}});
-        probe(result.lines.back(), inside);
+        probe(result.lines.back(), surface);
         result.lines.push_back(
           {"epicardium", ellipsoid_line(1, n_line_points), {}});
-        probe(result.lines.back(), epicardial);
+        probe(result.lines.back(), surface);
       }
     if (!vtu_file.empty())
       solver.write_vtu(vtu_file);

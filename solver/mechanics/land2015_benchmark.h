@@ -58,7 +58,7 @@ namespace solver::mechanics::land2015
     unsigned total_newton_iterations = 0; ///< of the accepted steps
     unsigned max_newton_iterations   = 0; ///< of one accepted step
     unsigned n_rejected_steps = 0; ///< Newton failures, each halving the step
-    /// ProbeOptions::max_distance_outside of the epicardial probes [m].
+    /// ProbeOptions::max_distance_outside of the ellipsoid probes [m].
     double      epicardial_probe_tolerance = 0;
     double      wall_time                  = 0; ///< mesh to probes [s]
     bool        converged                  = false;
@@ -115,9 +115,11 @@ namespace solver::mechanics::land2015
    *   components, the epicardium free, the endocardial pressure; Problem 3
    *   with ellipsoid_material_frame() and T_a; outputs the deformed apices
    *   and the endocardial and epicardial lines ellipsoid_line(t = 0, 1).
-   *   The epicardial points lie up to the chord sag outside the trilinear
-   *   mesh: they are probed with ProbeOptions::max_distance_outside =
-   *   1.5 mm 4^(2 - r).
+   *   Points of either exact surface can lie up to the chord sag outside
+   *   the trilinear mesh: all ellipsoid probes use
+   *   ProbeOptions::max_distance_outside = 1.5 mm 4^max(0, 2 - r) (at r = 3 the
+   *   apex region of the mesh is farther from the exact surface than
+   *   O(h^2) predicts).
    *
    * The pressure and T_a are ramped together, linearly, in
    * Land2015Case::load_steps quasi-static solves; a step whose Newton solve
