@@ -160,6 +160,17 @@ add_library(heartloop_mechanics STATIC
 heartloop_setup_dealii_target(heartloop_mechanics)
 target_link_libraries(heartloop_mechanics heartloop_mechanics_material heartloop_fibers heartloop_core)
 
+# The 3D-0D coupling: volume constraints with the pressures as Lagrange
+# multipliers (paper Sec. 3.2, Appendix C).
+add_library(heartloop_coupling STATIC
+  solver/coupling/coupling_parameters.cc
+  solver/coupling/electromechanics.cc
+  solver/coupling/point_transfer.cc
+  solver/coupling/volume_constrained_mechanics.cc)
+heartloop_setup_dealii_target(heartloop_coupling)
+target_link_libraries(heartloop_coupling heartloop_mechanics heartloop_ep heartloop_activation
+  heartloop_circulation heartloop_geometry heartloop_core)
+
 # ---- render (no solver, no deal.II) -----------------------------------------
 add_library(heartloop_render STATIC
   render/core/axis_ticks.cc
@@ -181,6 +192,7 @@ add_library(heartloop_app STATIC
   app/compare_command.cc
   app/ep_command.cc
   app/ep_parameters.cc
+  app/field_frames.cc
   app/fibers_command.cc
   app/heartloop_parameters.cc
   app/land2015_command.cc
@@ -196,7 +208,7 @@ add_library(heartloop_app STATIC
 heartloop_setup_dealii_target(heartloop_app)
 target_link_libraries(heartloop_app
   heartloop_circulation heartloop_geometry heartloop_fibers heartloop_ep heartloop_mechanics heartloop_land2015
-  heartloop_activation heartloop_analysis heartloop_render CLI11::CLI11
+  heartloop_coupling heartloop_activation heartloop_analysis heartloop_render CLI11::CLI11
   nlohmann_json::nlohmann_json)
 
 add_executable(heartloop app/main.cc)

@@ -3,6 +3,7 @@
 #include "app/ep_command.h"
 
 #include "app/exit_codes.h"
+#include "app/field_frames.h"
 #include "app/heartloop_parameters.h"
 #include "app/scene_loading.h"
 #include "app/surface_figures.h"
@@ -36,85 +37,6 @@ namespace app
     using solver::ep::MonodomainParameters;
     using solver::ep::MonodomainSolver;
 
-    /// The prepaced cell (paper Sec. 4: 1000 beats at the heart period),
-    /// computed or loaded on rank 0 and broadcast.
-    solver::ep::Ttp06State
-    prepaced_cell(const HeartloopParameters &parameters, const MPI_Comm comm)
-    {
-      solver::ep::Ttp06Protocol protocol;
-      protocol.dt                  = parameters.electrophysiology.time_step;
-      protocol.period              = 1e3 * parameters.time.heartbeat_period;
-      protocol.n_beats             = parameters.ep_run.prepacing_beats;
-      solver::ep::Ttp06State state = solver::ep::Ttp06State::initial();
-      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-        {
-          solver::ep::Ttp06Initializer initializer(
-            solver::ep::Ttp06Parameters(), protocol);
-          state = initializer.state(parameters.ep_run.cell_cache_folder);
-          std::fprintf(stderr,
-                       "cells: %u prepacing beats %s %s\n",
-                       protocol.n_beats,
-                       initializer.loaded_from_cache() ? "loaded from"
-                                                       : "computed, cached in",
-                       initializer
-                         .cache_file(parameters.ep_run.cell_cache_folder)
-                         .c_str());
-        }
-      MPI_Bcast(
-        state.y.data(), static_cast<int>(state.y.size()), MPI_DOUBLE, 0, comm);
-      return state;
-    }
-
-    /// A point field of the gathered surface scaled by @p factor.
-    solver::geometry::BoundarySurface
-    scaled(solver::geometry::BoundarySurface surface,
-           const std::string                &field,
-           const double                      factor)
-    {
-      for (double &value : surface.point_fields.at(field))
-        value *= factor;
-      return surface;
-    }
-
-    void
-    write_frames(
-      const dealii::parallel::distributed::Triangulation<3> &triangulation,
-      const MonodomainSolver                                &solver,
-      const HeartloopParameters                             &parameters,
-      render::SurfaceRenderer                               *renderer,
-      const fs::path                                        &folder,
-      const unsigned                                         frame)
-    {
-      const auto surface = solver::geometry::BoundarySurface::gather(
-        triangulation,
-        &solver.dof_handler(),
-        {{"V", &solver.potential()}, {"Ca_i", &solver.calcium()}});
-      if (renderer == nullptr)
-        return;
-      char number[16];
-      std::snprintf(number, sizeof number, "%04u", frame);
-      char title[96];
-      std::snprintf(title, sizeof title, "t = %.1f ms", solver.time());
-      render::View3D view =
-        biventricle_view(render::CameraPreset::anterior,
-                         parameters.plots.width,
-                         parameters.plots.height,
-                         std::string("Transmembrane potential, ") + title);
-      view.scalar_min = -90.0f;
-      view.scalar_max = 40.0f;
-      render::write_png(
-        folder / (std::string("potential_") + number + ".png"),
-        renderer->render(
-          scalar_surface(surface, "V", "Transmembrane potential", "mV"), view));
-      view.title      = std::string("Intracellular calcium, ") + title;
-      view.scalar_min = 0.0f;
-      view.scalar_max = 1.2f;
-      render::write_png(
-        folder / (std::string("calcium_") + number + ".png"),
-        renderer->render(
-          scalar_surface(scaled(surface, "Ca_i", 1e3), "Ca_i", "Ca_i", "uM"),
-          view));
-    }
   } // namespace
 
   CLI::App *
@@ -221,12 +143,12 @@ namespace app
           solver->write_vtu((out / name).string());
           vtu_series.emplace_back(solver->time(), name);
           if (parameters.ep_run.frames)
-            write_frames(triangulation,
-                         *solver,
-                         parameters,
-                         renderer.get(),
-                         out / "images",
-                         frame);
+            write_ep_frames(triangulation,
+                            *solver,
+                            parameters,
+                            renderer.get(),
+                            out / "images",
+                            frame);
         };
         // The reporter speaks seconds; the electrophysiology, milliseconds.
         solver::core::ProgressReporter progress(

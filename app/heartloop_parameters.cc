@@ -59,6 +59,7 @@ namespace app
     solver::activation::ActivationParameters::declare(prm);
     solver::activation::CalciumTransient::declare(prm);
     MechanicsRunParameters::declare(prm);
+    solver::coupling::CouplingParameters::declare(prm);
   }
 
   void
@@ -81,5 +82,6 @@ namespace app
       [this](dealii::ParameterHandler &prm) { calcium_transient.parse(prm); });
     scene.parse(
       [this](dealii::ParameterHandler &prm) { mechanics_run.parse(prm); });
+    scene.parse([this](dealii::ParameterHandler &prm) { coupling.parse(prm); });
   }
 } // namespace app

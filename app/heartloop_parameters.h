@@ -9,6 +9,7 @@
 #include "solver/circulation/circulation_parameters.h"
 #include "solver/core/scene.h"
 #include "solver/core/time_parameters.h"
+#include "solver/coupling/coupling_parameters.h"
 #include "solver/ep/monodomain_parameters.h"
 #include "solver/fibers/fiber_parameters.h"
 #include "solver/geometry/biventricle_parameters.h"
@@ -53,6 +54,7 @@ namespace app
     solver::activation::ActivationParameters   activation;
     solver::activation::CalciumTransient       calcium_transient;
     MechanicsRunParameters                     mechanics_run;
+    solver::coupling::CouplingParameters       coupling;
 
     static void
     declare(dealii::ParameterHandler &prm);

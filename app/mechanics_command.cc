@@ -3,6 +3,7 @@
 #include "app/mechanics_command.h"
 
 #include "app/exit_codes.h"
+#include "app/field_frames.h"
 #include "app/heartloop_parameters.h"
 #include "app/scene_loading.h"
 #include "app/surface_figures.h"
@@ -73,65 +74,6 @@ namespace app
 
     /// Frames of one state: |d| on the warped geometry and the three
     /// stress indicators (diverging colormap, kPa).
-    void
-    write_frames(
-      const dealii::parallel::distributed::Triangulation<3> &triangulation,
-      const MechanicsSolver                                 &solver,
-      const HeartloopParameters                             &parameters,
-      render::SurfaceRenderer                               *renderer,
-      const fs::path                                        &folder,
-      const std::string                                     &tag,
-      const std::string                                     &when)
-    {
-      const solver::mechanics::NodalFields      nodal(solver);
-      std::vector<solver::geometry::NodalField> fields;
-      for (const auto &[name, values] : nodal.fields())
-        fields.push_back({name, &values});
-      solver::geometry::BoundarySurface surface =
-        solver::geometry::BoundarySurface::gather(triangulation,
-                                                  &nodal.dof_handler(),
-                                                  fields);
-      if (renderer == nullptr)
-        return;
-      for (double &value : surface.point_fields.at("|d|"))
-        value *= picture_scale;
-      for (const char *stress : {"S_ff", "S_ss", "S_nn", "T_a"})
-        for (double &value : surface.point_fields.at(stress))
-          value *= 1e-3;
-      render::PointVectorField warp{"displacement", {}};
-      for (std::size_t i = 0; i < surface.points.size(); ++i)
-        warp.values.push_back(
-          {{static_cast<float>(picture_scale * surface.point_fields["d_x"][i]),
-            static_cast<float>(picture_scale * surface.point_fields["d_y"][i]),
-            static_cast<float>(picture_scale *
-                               surface.point_fields["d_z"][i])}});
-
-      render::View3D view = biventricle_view(render::CameraPreset::anterior,
-                                             parameters.plots.width,
-                                             parameters.plots.height,
-                                             "");
-      const auto     draw = [&](const std::string         &field,
-                            const std::string         &label,
-                            const std::string         &unit,
-                            const render::ColormapKind colormap,
-                            const std::string         &file) {
-        render::SurfaceMesh mesh = scalar_surface(surface, field, label, unit);
-        mesh.warp                = warp;
-        view.colormap            = colormap;
-        view.title               = label + ", " + when;
-        render::write_png(folder / (file + "_" + tag + ".png"),
-                          renderer->render(mesh, view));
-      };
-      draw("|d|",
-           "Displacement magnitude (warped)",
-           "mm",
-           render::ColormapKind::sequential,
-           "displacement");
-      draw("S_ff", "S_ff", "kPa", render::ColormapKind::diverging, "S_ff");
-      draw("S_ss", "S_ss", "kPa", render::ColormapKind::diverging, "S_ss");
-      draw("S_nn", "S_nn", "kPa", render::ColormapKind::diverging, "S_nn");
-    }
-
     void
     write_edpvr_plot(const std::vector<Sample> &ramp,
                      const HeartloopParameters &parameters,
@@ -327,13 +269,13 @@ namespace app
           solver->write_vtu((out / name).string());
           vtu_series.emplace_back(time < 0 ? 0.0 : time, name);
           if (run.frames)
-            write_frames(triangulation,
-                         *solver,
-                         parameters,
-                         renderer.get(),
-                         out / "images",
-                         tag,
-                         when);
+            write_mechanics_frames(triangulation,
+                                   *solver,
+                                   parameters,
+                                   renderer.get(),
+                                   out / "images",
+                                   tag,
+                                   when);
         };
 
         // 3. Inflation: quasi-static ramp of both pressures (the EDPVR).

@@ -116,6 +116,22 @@ add_test(NAME mechanics_solver.two_ranks
 set_tests_properties(mechanics_solver.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+heartloop_unit_test(coupling_tests MPI
+  SOURCES coupling/volume_constraint_test.cc
+  LIBRARIES heartloop_coupling heartloop_land2015)
+add_test(NAME coupling.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:coupling_tests>)
+set_tests_properties(coupling.two_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+heartloop_unit_test(electromechanics_tests MPI
+  SOURCES coupling/electromechanics_test.cc
+  LIBRARIES heartloop_app)
+add_test(NAME electromechanics.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:electromechanics_tests>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(electromechanics.two_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # Land 2015 Problem 1 on a coarse Q2 beam (regression band, scenes); the
 # same on two ranks, where it also compares all ranks against one.
 heartloop_unit_test(land2015_benchmark_tests MPI

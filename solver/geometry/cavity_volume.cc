@@ -44,6 +44,17 @@ namespace solver::geometry
     const dealii::DoFHandler<3>                 &dof_handler,
     const dealii::TrilinosWrappers::MPI::Vector &displacement) const
   {
+    // The surface terms of the gradient cost little beside the value.
+    dealii::TrilinosWrappers::MPI::Vector gradient;
+    return displaced_with_gradient(dof_handler, displacement, gradient);
+  }
+
+  double
+  CavityVolume::displaced_with_gradient(
+    const dealii::DoFHandler<3>                 &dof_handler,
+    const dealii::TrilinosWrappers::MPI::Vector &displacement,
+    dealii::TrilinosWrappers::MPI::Vector       &gradient) const
+  {
     const auto             &fe = dof_handler.get_fe();
     const dealii::QGauss<2> quadrature(fe.degree + 1);
     dealii::FEFaceValues<3> fe_face(dealii::StaticMappingQ1<3>::mapping,
@@ -54,10 +65,22 @@ namespace solver::geometry
                                       dealii::update_quadrature_points |
                                       dealii::update_normal_vectors |
                                       dealii::update_JxW_values);
-    const dealii::FEValuesExtractors::Vector displacement_part(0);
-    std::vector<dealii::Tensor<1, 3>>        d(quadrature.size());
-    std::vector<dealii::Tensor<2, 3>>        grad_d(quadrature.size());
-    const dealii::Tensor<1, 3>              &h = lid_.normal;
+    const unsigned          n_dofs = fe.n_dofs_per_cell();
+    std::vector<double>     local_u(n_dofs);
+    std::vector<unsigned>   component(n_dofs);
+    for (unsigned i = 0; i < n_dofs; ++i)
+      component[i] = fe.system_to_component_index(i).first;
+    std::vector<dealii::types::global_dof_index> dofs(n_dofs);
+    std::vector<dealii::Tensor<1, 3>>            g(n_dofs);
+    dealii::Vector<double>                       local_gradient(n_dofs);
+    const dealii::Tensor<1, 3>                  &h = lid_.normal;
+    // Writable off-rank entries: faces of owned cells touch ghost dofs.
+    dealii::IndexSet relevant;
+    dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+    gradient.reinit(dof_handler.locally_owned_dofs(),
+                    relevant,
+                    dof_handler.get_communicator(),
+                    true);
 
     double local = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
@@ -66,21 +89,44 @@ namespace solver::geometry
           if (face->at_boundary() && endocardium_.count(face->boundary_id()))
             {
               fe_face.reinit(cell, face);
-              fe_face[displacement_part].get_function_values(displacement, d);
-              fe_face[displacement_part].get_function_gradients(displacement,
-                                                                grad_d);
+              cell->get_dof_values(displacement,
+                                   local_u.begin(),
+                                   local_u.end());
+              cell->get_dof_indices(dofs);
+              local_gradient = 0;
               for (unsigned q = 0; q < quadrature.size(); ++q)
                 {
-                  const dealii::Tensor<2, 3> F =
-                    dealii::unit_symmetric_tensor<3>() + grad_d[q];
-                  // J F^{-T} N = cof(F) N.
-                  const dealii::Tensor<1, 3> area =
-                    dealii::cofactor(F) * fe_face.normal_vector(q);
-                  const dealii::Tensor<1, 3> x_minus_b =
-                    fe_face.quadrature_point(q) + d[q] - lid_.point;
-                  local -= (h * x_minus_b) * (h * area) * fe_face.JxW(q);
+                  dealii::Tensor<2, 3> F = dealii::unit_symmetric_tensor<3>();
+                  dealii::Tensor<1, 3> d;
+                  for (unsigned i = 0; i < n_dofs; ++i)
+                    {
+                      g[i] = fe_face.shape_grad_component(i, q, component[i]);
+                      F[component[i]] += local_u[i] * g[i];
+                      d[component[i]] +=
+                        local_u[i] *
+                        fe_face.shape_value_component(i, q, component[i]);
+                    }
+                  const double               J  = dealii::determinant(F);
+                  const dealii::Tensor<2, 3> G  = transpose(invert(F));
+                  const dealii::Tensor<1, 3> GN = G * fe_face.normal_vector(q);
+                  const dealii::Tensor<1, 3> c  = J * GN;
+                  const double               height =
+                    h * (fe_face.quadrature_point(q) + d - lid_.point);
+                  const double dx = fe_face.JxW(q);
+                  local -= height * (h * c) * dx;
+                  for (unsigned i = 0; i < n_dofs; ++i)
+                    {
+                      const unsigned a = component[i];
+                      const double Ni  = fe_face.shape_value_component(i, q, a);
+                      const dealii::Tensor<1, 3> dc =
+                        J * ((G[a] * g[i]) * GN - GN[a] * (G * g[i]));
+                      local_gradient(i) -=
+                        (h[a] * Ni * (h * c) + height * (h * dc)) * dx;
+                    }
                 }
+              gradient.add(dofs, local_gradient);
             }
+    gradient.compress(dealii::VectorOperation::add);
     return dealii::Utilities::MPI::sum(local, dof_handler.get_communicator());
   }
 

@@ -52,6 +52,31 @@ namespace solver::geometry
      * mean unit normal of the base faces, b the centroid of the vertices the
      * endocardium shares with the base (its basal ring).
      */
+    /**
+     * V(d) as displaced(), and its derivative dV/dd (the row of the volume
+     * constraint in the 3D-0D saddle-point problem, paper Appendix C) into
+     * @p gradient, reinitialized to the owned dofs of @p dof_handler:
+     * \f[ \frac{\partial V}{\partial d_i} = -\int_{\Gamma_0^{endo}}
+     *   (\mathbf h\cdot\boldsymbol\phi_i)(\mathbf h\cdot\mathbf c)
+     *   + (\mathbf h\cdot(\mathbf x-\mathbf b))\,
+     *   \mathbf h\cdot\delta\mathbf c[\boldsymbol\phi_i], \quad
+     *   \delta\mathbf c[\boldsymbol\phi] = J\big((\mathbf F^{-T}:
+     *   \nabla\boldsymbol\phi)\mathbf F^{-T}\mathbf N - \mathbf F^{-T}
+     *   \nabla\boldsymbol\phi^T\mathbf F^{-T}\mathbf N\big) \f]
+     * with c = J F^{-T} N. Units m^3 and m^2.
+     */
+    double
+    displaced_with_gradient(
+      const dealii::DoFHandler<3>                 &dof_handler,
+      const dealii::TrilinosWrappers::MPI::Vector &displacement,
+      dealii::TrilinosWrappers::MPI::Vector       &gradient) const;
+
+    const CavityLid &
+    lid() const
+    {
+      return lid_;
+    }
+
     static CavityLid
     lid_from_base(
       const dealii::parallel::distributed::Triangulation<3> &triangulation,

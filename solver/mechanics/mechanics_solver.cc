@@ -389,6 +389,31 @@ namespace solver::mechanics
     return stretch;
   }
 
+  std::vector<Point<3>>
+  MechanicsSolver::quadrature_points() const
+  {
+    const dealii::QGauss<3> quadrature(parameters_.degree + 1);
+    dealii::FEValues<3>     fe_values(*mapping_,
+                                  fe_,
+                                  quadrature,
+                                  dealii::update_quadrature_points);
+    std::vector<Point<3>>   points(n_quadrature_points());
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          for (unsigned q = 0; q < quadrature.size(); ++q)
+            points[quadrature_index(cell, q)] = fe_values.quadrature_point(q);
+        }
+    return points;
+  }
+
+  void
+  MechanicsSolver::set_quasi_static(const bool quasi_static)
+  {
+    parameters_.quasi_static = quasi_static;
+  }
+
   MechanicsSolver::BaseIntegrals
   MechanicsSolver::base_integrals(const Vector &u) const
   {
@@ -513,11 +538,20 @@ namespace solver::mechanics
           }
 
     residual_ = 0;
+    for (Vector &load : pressure_loads_)
+      {
+        load.reinit(residual_);
+        load = 0;
+      }
     if (assemble_matrix)
       tangent_ = 0;
 
     dealii::FullMatrix<double> cell_matrix(n_dofs, n_dofs);
     dealii::Vector<double>     cell_residual(n_dofs);
+    // dR/dp_k: R is affine in the pressures (the paper's P_k vectors).
+    std::array<dealii::Vector<double>, 2> cell_load;
+    for (auto &v : cell_load)
+      v.reinit(n_dofs);
     std::array<std::array<dealii::Vector<double>, 4>, 2> cell_left, cell_right;
     for (auto &per_k : cell_left)
       for (auto &v : per_k)
@@ -553,8 +587,11 @@ namespace solver::mechanics
                                  local_older.begin(),
                                  local_older.end());
           }
-        cell_matrix   = 0;
-        cell_residual = 0;
+        cell_matrix       = 0;
+        cell_residual     = 0;
+        cell_load[0]      = 0;
+        cell_load[1]      = 0;
+        bool touched_load = false;
         for (auto &per_k : cell_left)
           for (auto &v : per_k)
             v = 0;
@@ -735,12 +772,14 @@ namespace solver::mechanics
                 if (k >= 0)
                   {
                     // Follower pressure: the traction -p_k c (Mec3, Mec4).
+                    touched_load = true;
                     for (unsigned i = 0; i < n_dofs; ++i)
                       {
                         const double Ni =
                           fe_face_values.shape_value_component(i,
                                                                q,
                                                                component[i]);
+                        cell_load[k](i) += c[component[i]] * Ni * dx;
                         cell_residual(i) +=
                           pressure[k] * c[component[i]] * Ni * dx;
                         if (assemble_matrix)
@@ -767,12 +806,18 @@ namespace solver::mechanics
                   if (base.active[kk])
                     direction += pressure[kk] * w[kk] * base.endocardium[kk] /
                                  base.denominator[kk];
+                touched_load = true;
                 for (unsigned i = 0; i < n_dofs; ++i)
                   {
                     const double Ni =
                       fe_face_values.shape_value_component(i, q, component[i]);
                     cell_residual(i) -=
                       c_norm * direction[component[i]] * Ni * dx;
+                    for (unsigned kk = 0; kk < 2; ++kk)
+                      if (base.active[kk])
+                        cell_load[kk](i) -= c_norm * w[kk] *
+                                            base.endocardium[kk][component[i]] /
+                                            base.denominator[kk] * Ni * dx;
                     if (assemble_matrix)
                       for (unsigned j = 0; j < n_dofs; ++j)
                         cell_matrix(i, j) -= direction[component[i]] * Ni *
@@ -807,6 +852,11 @@ namespace solver::mechanics
           constraints_.distribute_local_to_global(cell_residual,
                                                   dof_indices,
                                                   residual_);
+        if (touched_load)
+          for (unsigned kk = 0; kk < 2; ++kk)
+            constraints_.distribute_local_to_global(cell_load[kk],
+                                                    dof_indices,
+                                                    pressure_loads_[kk]);
         if (touched_low_rank)
           for (unsigned kk = 0; kk < 2; ++kk)
             for (unsigned r = 0; r < 4; ++r)
@@ -821,6 +871,8 @@ namespace solver::mechanics
       }
 
     residual_.compress(dealii::VectorOperation::add);
+    for (Vector &load : pressure_loads_)
+      load.compress(dealii::VectorOperation::add);
     if (assemble_matrix)
       tangent_.compress(dealii::VectorOperation::add);
 
@@ -852,7 +904,9 @@ namespace solver::mechanics
   }
 
   unsigned
-  MechanicsSolver::solve_linear(Vector &increment, NewtonReport &report)
+  MechanicsSolver::solve_linear(const Vector &rhs,
+                                Vector       &increment,
+                                NewtonReport &report)
   {
     dealii::Timer timer;
     const bool    rebuild = !preconditioner_ || !reuse_preconditioner_ ||
@@ -931,8 +985,6 @@ namespace solver::mechanics
     // most 1.5 times the iterations it needed right after the set-up.
     reuse_preconditioner_ = true;
 
-    Vector rhs(residual_);
-    rhs *= -1;
     increment.reinit(residual_);
     dealii::SolverControl control(parameters_.newton.max_linear_iterations,
                                   parameters_.newton.linear_tolerance *
@@ -1015,7 +1067,9 @@ namespace solver::mechanics
         unsigned n_linear = 0;
         try
           {
-            n_linear = solve_linear(increment, report);
+            Vector rhs(residual_);
+            rhs *= -1;
+            n_linear = solve_linear(rhs, increment, report);
           }
         catch (const dealii::SolverControl::NoConvergence &)
           {
@@ -1095,6 +1149,38 @@ namespace solver::mechanics
     displacement_              = trial_displacement_;
     time_ += time_step;
     return report;
+  }
+
+  void
+  MechanicsSolver::begin_step(const double time_step)
+  {
+    time_step_            = time_step;
+    reuse_preconditioner_ = false;
+  }
+
+  bool
+  MechanicsSolver::assemble_system(const Vector &u, const bool with_tangent)
+  {
+    trial_displacement_ = u;
+    return assemble(trial_displacement_,
+                    with_tangent,
+                    !parameters_.quasi_static);
+  }
+
+  unsigned
+  MechanicsSolver::solve_tangent(const Vector &rhs,
+                                 Vector       &solution,
+                                 NewtonReport &report)
+  {
+    return solve_linear(rhs, solution, report);
+  }
+
+  void
+  MechanicsSolver::accept_step(const Vector &u)
+  {
+    old_displacement_ = displacement_;
+    displacement_     = u;
+    time_ += time_step_;
   }
 
   NewtonReport

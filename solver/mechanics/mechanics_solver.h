@@ -140,6 +140,20 @@ namespace solver::mechanics
     void
     set_pressures(double lv_pressure, double rv_pressure);
 
+    /// Endocardial pressures p_LV, p_RV of the next solve [Pa].
+    std::array<double, 2>
+    pressures() const
+    {
+      return {{lv_pressure_, rv_pressure_}};
+    }
+
+    /// Time of d^n [s] (the sum of the accepted steps).
+    double
+    time() const
+    {
+      return time_;
+    }
+
     /// T_a at every local quadrature point [Pa], for the next solve.
     std::vector<double> &
     active_tension()
@@ -151,6 +165,16 @@ namespace solver::mechanics
     /// displacement (SL = SL_0 sqrt(I4f), paper Sec. 2.2.2).
     std::vector<double>
     fiber_stretch() const;
+
+    /// The reference positions of the local quadrature points [m], in the
+    /// order of active_tension().
+    std::vector<dealii::Point<3>>
+    quadrature_points() const;
+
+    /// Switches inertia and dashpots off (true) or on, e.g. for the static
+    /// end-diastolic inflation before a dynamic run.
+    void
+    set_quasi_static(bool quasi_static);
 
     /// xi_hat at every local quadrature point.
     const std::vector<double> &
@@ -185,6 +209,48 @@ namespace solver::mechanics
                    double                                     rv_pressure,
                    unsigned                                   n_steps,
                    const std::function<void(double, double)> &after_step = {});
+
+    /// @name Primitives of a Newton method driven from outside: the
+    /// volume-constrained step of solver/coupling (paper Appendix C).
+    /// @{
+
+    /// Starts a step of size @p time_step [s]: the next tangent solve sets
+    /// up a new preconditioner, which the later solves of the step share.
+    void
+    begin_step(double time_step);
+
+    /// Assembles R(u) at the current pressures and T_a (with inertia and
+    /// dashpots unless quasi-static) and, with @p with_tangent, the tangent
+    /// with its low-rank part. @p u is ghosted. False if J <= 0 somewhere.
+    bool
+    assemble_system(const Vector &u, bool with_tangent);
+
+    /// R of the last assembly (owned entries).
+    const Vector &
+    residual() const
+    {
+      return residual_;
+    }
+
+    /// dR/dp_k of the last assembly (k = 0 LV, 1 RV; R is affine in the
+    /// pressures): the endocardial load c = J F^{-T} N and the base traction
+    /// of a unit pressure, the paper's P_k with the sign of R.
+    const Vector &
+    pressure_load(const unsigned k) const
+    {
+      return pressure_loads_[k];
+    }
+
+    /// Solves K x = @p rhs with the last assembled tangent; returns the
+    /// GMRES iterations and adds the times to @p report.
+    /// @throws dealii::SolverControl::NoConvergence
+    unsigned
+    solve_tangent(const Vector &rhs, Vector &solution, NewtonReport &report);
+
+    /// Ends the step at @p u (ghosted): d^{n-1} = d^n, d^n = u, t += dt.
+    void
+    accept_step(const Vector &u);
+    /// @}
 
     /// The displacement d^n (ghosted).
     const Vector &
@@ -284,9 +350,10 @@ namespace solver::mechanics
     BaseIntegrals
     base_integrals(const Vector &u) const;
 
+    /// Solves K x = rhs (GMRES + the preconditioner, rebuilt when needed);
     /// GMRES iterations; adds the set-up and solve times to @p report.
     unsigned
-    solve_linear(Vector &increment, NewtonReport &report);
+    solve_linear(const Vector &rhs, Vector &increment, NewtonReport &report);
 
     NewtonReport
     newton(bool dynamic);
@@ -310,8 +377,9 @@ namespace solver::mechanics
 
     /// The rank-8 part of the tangent: sum_r coefficients[r] * left[r]
     /// right[r]^T.
-    std::vector<Vector> low_rank_left_, low_rank_right_;
-    std::vector<double> low_rank_coefficients_;
+    std::vector<Vector>   low_rank_left_, low_rank_right_;
+    std::array<Vector, 2> pressure_loads_; ///< dR/dp_k of the last assembly
+    std::vector<double>   low_rank_coefficients_;
 
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> preconditioner_;
     std::unique_ptr<dealii::SolverControl>                     direct_control_;

@@ -1,10 +1,13 @@
 // The assembled mechanics (solver/mechanics/mechanics_solver.h) on small
 // boxes: the Newton tangent against central differences of the residual
 // (with the base condition's global integrals), momentum balance of the
-// pressure and base tractions, a uniform-stretch patch test, zero residual
+// pressure and base tractions, the restoring sign of the pericardial
+// springs, a uniform-stretch patch test, zero residual
 // for a rigid rotation, and a clamped block under pressure that converges
 // quadratically. Runs on 1 and 2 ranks.
 #include "solver/mechanics/mechanics_solver.h"
+
+#include "tests/support/mechanics_box.h"
 
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
@@ -21,96 +24,7 @@ namespace
   using namespace solver::mechanics;
   using dealii::Point;
   using dealii::Tensor;
-
-  /// Box faces (colorize): 0 x = 0, 1 x = L, 2 y = 0, 3 y = L, 4 z = 0, 5 z =
-  /// L.
-  void
-  make_box(dealii::parallel::distributed::Triangulation<3> &tria,
-           const unsigned                                   n,
-           const bool                                       distort)
-  {
-    dealii::GridGenerator::subdivided_hyper_cube(tria, n, 0.0, 0.01, true);
-    if (distort)
-      dealii::GridTools::transform(
-        [](const Point<3> &p) {
-          return Point<3>(p[0] + 0.1 * p[1] * p[1] / 0.01,
-                          p[1] + 0.05 * std::sin(100 * p[2]) * 0.01,
-                          p[2] + 0.1 * p[0]);
-        },
-        tria);
-  }
-
-  MaterialFrame
-  tilted_frame(const Point<3> &x)
-  {
-    const double a = 0.3 + 40 * x[2];
-    Tensor<1, 3> f({std::cos(a), std::sin(a), 0.2});
-    f /= f.norm();
-    Tensor<1, 3> s({-std::sin(a), std::cos(a), 0.0});
-    s -= (s * f) * f;
-    s /= s.norm();
-    return {f, s, dealii::cross_product_3d(f, s)};
-  }
-
-  /// A smooth displacement of a few per cent strain [m].
-  class WavyDisplacement : public dealii::Function<3>
-  {
-  public:
-    WavyDisplacement()
-        : dealii::Function<3>(3)
-    {
-    }
-    double
-    value(const Point<3> &p, const unsigned c) const override
-    {
-      const double k = 100;
-      return 2e-4 * std::sin(k * p[(c + 1) % 3] + c) +
-             1e-4 * std::cos(k * p[c] * 0.7);
-    }
-  };
-
-  /// A second smooth vector field, the direction of the derivative.
-  class CosineField : public dealii::Function<3>
-  {
-  public:
-    CosineField()
-        : dealii::Function<3>(3)
-    {
-    }
-    double
-    value(const Point<3> &p, const unsigned c) const override
-    {
-      return std::cos(150 * p[c] + 0.3 * c) * std::cos(90 * p[(c + 2) % 3]);
-    }
-  };
-
-  /// The interpolant of @p u, on the locally owned dofs.
-  MechanicsSolver::Vector
-  interpolate_owned(const MechanicsSolver &solver, const dealii::Function<3> &u)
-  {
-    MechanicsSolver::Vector owned(solver.dof_handler().locally_owned_dofs(),
-                                  MPI_COMM_WORLD);
-    dealii::VectorTools::interpolate(solver.mapping(),
-                                     solver.dof_handler(),
-                                     u,
-                                     owned);
-    return owned;
-  }
-
-  MechanicsSolver::Vector
-  ghosted(const MechanicsSolver &solver, const MechanicsSolver::Vector &owned)
-  {
-    MechanicsSolver::Vector result(solver.displacement());
-    result = owned;
-    return result;
-  }
-
-  /// The interpolant of @p u with ghost entries (what the solver reads).
-  MechanicsSolver::Vector
-  interpolate(const MechanicsSolver &solver, const dealii::Function<3> &u)
-  {
-    return ghosted(solver, interpolate_owned(solver, u));
-  }
+  using namespace test_support;
 
   /// The relative difference between the tangent applied to a direction and
   /// central differences of the residual along it.
@@ -250,6 +164,56 @@ namespace
   private:
     Tensor<2, 3> F_;
   };
+
+  /// u = c, a rigid translation: F = I, only the springs act.
+  class Translation : public dealii::Function<3>
+  {
+  public:
+    explicit Translation(const Tensor<1, 3> &c)
+        : dealii::Function<3>(3)
+        , c_(c)
+    {
+    }
+    double
+    value(const Point<3> &, const unsigned component) const override
+    {
+      return c_[component];
+    }
+
+  private:
+    Tensor<1, 3> c_;
+  };
+
+  // The pericardial Robin condition (Mec2) must restore: its energy
+  // 1/2 int K_perp (d.N)^2 + K_par |d - (d.N) N|^2 has the residual as its
+  // gradient, so for a rigid translation c of a box whose epicardium is the
+  // face z = 0 (area A, N = -e_z), d.R = A (K_perp c_z^2 + K_par |c_xy|^2)
+  // exactly, and the net force is A (K_par c_x, K_par c_y, K_perp c_z). A
+  // flipped sign (springs pushing the wall away) gives the negative.
+  TEST(MechanicsSolver, PericardialSpringsRestoreATranslation)
+  {
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 2, false);
+    MechanicsParameters p = test_parameters(1);
+    MechanicsSolver     solver(p, tria, {{}, {4}, {}, {}, {}});
+    solver.set_material_frames(tilted_frame);
+    const double area = 1e-4, K_perp = p.pericardium.normal_stiffness,
+                 K_par = p.pericardium.tangential_stiffness;
+    const Tensor<1, 3>            c({3e-5, -2e-5, 1e-4});
+    const MechanicsSolver::Vector u = interpolate(solver, Translation(c));
+    const MechanicsSolver::Vector R = solver.residual_at(u);
+    MechanicsSolver::Vector       u_owned(R);
+    u_owned = u;
+    const double expected =
+      area * (K_perp * c[2] * c[2] + K_par * (c[0] * c[0] + c[1] * c[1]));
+    EXPECT_GT(R * u_owned, 0);
+    EXPECT_NEAR(R * u_owned, expected, 1e-10 * expected);
+    solver.set_displacement(u);
+    const Tensor<1, 3> force = solver.net_residual_force();
+    const Tensor<1, 3> expected_force(
+      {area * K_par * c[0], area * K_par * c[1], area * K_perp * c[2]});
+    EXPECT_LT((force - expected_force).norm(), 1e-10 * expected_force.norm());
+  }
 
   TEST(MechanicsSolver, RigidRotationHasZeroResidual)
   {

@@ -1,0 +1,42 @@
+// Scene entries of the coupled 3D-0D model (subsection "coupling").
+#pragma once
+
+#include "solver/coupling/volume_constrained_mechanics.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace solver::coupling
+{
+  /// Parameters of the 3D-0D electromechanics (paper Secs. 3.1-3.3).
+  struct CouplingParameters
+  {
+    /// false: the all-0D circulation (`heartloop run` as before); true: the
+    /// 3D-0D model of eq. (EM).
+    bool enabled;
+    /// Global refinements of the mechanics mesh that give the EP mesh
+    /// (nested meshes of the SIS scheme; the paper: h_EP = h_M / 4 -> 2).
+    unsigned ep_refinements;
+    /// N_sub: EP steps tau (electrophysiology/time step) per mechanics and
+    /// circulation step Delta t = N_sub tau (paper: 500 us / 50 us = 10).
+    unsigned substeps;
+    /// Load steps of the end-diastolic inflation to the circulation's
+    /// initial V_LV, V_RV (paper Sec. 2.3).
+    unsigned inflation_steps;
+    /// Simulated time [s]; 0 means time/number of heartbeats periods.
+    double duration;
+    /// Outputs (VTU, frames) every this long [s].
+    double output_interval;
+    /// PNG frames with the VTUs.
+    bool                  frames;
+    SaddlePointParameters saddle_point;
+
+    /// Declares subsection "coupling" with the defaults above.
+    static void
+    declare(dealii::ParameterHandler &prm);
+
+    /// Reads subsection "coupling".
+    /// @throws core::InputError naming the entry.
+    void
+    parse(dealii::ParameterHandler &prm);
+  };
+} // namespace solver::coupling

@@ -1,0 +1,206 @@
+// The SIS time loop of the 3D-0D model.
+#include "solver/coupling/electromechanics.h"
+
+#include "solver/mechanics/mechanics_solver.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace solver::coupling
+{
+  namespace
+  {
+    constexpr double mmHg       = 133.322387415; // Pa
+    constexpr double millilitre = 1e-6;          // m^3
+  }                                              // namespace
+
+  Electromechanics::Electromechanics(
+    const ElectromechanicsSetup         &setup,
+    const circulation::CirculationState &initial)
+      : coupling_(setup.coupling)
+      , time_step_(1e-3 * setup.coupling.substeps *
+                   setup.electrophysiology.time_step)
+      , reference_sl_(setup.activation.reference_sarcomere_length)
+      , state_(initial)
+  {
+    const auto &mechanics_tria =
+      dynamic_cast<const dealii::parallel::distributed::Triangulation<3> &>(
+        setup.mechanics_fibers.dof_handler->get_triangulation());
+    mechanics_ = std::make_unique<mechanics::MechanicsSolver>(
+      setup.mechanics,
+      mechanics_tria,
+      mechanics::MechanicsBoundaries::biventricle());
+    mechanics_->set_material_frames(setup.mechanics_fibers);
+
+    ep_ = std::make_unique<ep::MonodomainSolver>(setup.electrophysiology,
+                                                 setup.ep_fibers);
+    if (setup.cell_state)
+      ep_->set_cell_state(*setup.cell_state);
+
+    const unsigned n_points = mechanics_->n_quadrature_points();
+    force_ = std::make_unique<activation::ActiveForceModel>(setup.network,
+                                                            setup.activation,
+                                                            n_points);
+    // Paper Sec. 3.3: the force model at steady state for the resting
+    // calcium and SL = 2.2 um.
+    calcium_transfer_ =
+      std::make_unique<PointTransfer>(ep_->dof_handler(),
+                                      mechanics_->quadrature_points());
+    calcium_       = calcium_transfer_->values(ep_->calcium());
+    double resting = 0;
+    for (double &c : calcium_)
+      resting += (c *= 1e3); // mM -> uM
+    resting =
+      dealii::Utilities::MPI::sum(resting, MPI_COMM_WORLD) /
+      std::max(1.0,
+               dealii::Utilities::MPI::sum(double(n_points), MPI_COMM_WORLD));
+    force_->initialize(resting > 0 ? resting : setup.activation.initial_calcium,
+                       2.2);
+    sl_.assign(n_points, 2.2);
+
+    constrained_ = std::make_unique<VolumeConstrainedMechanics>(
+      *mechanics_,
+      std::array<std::optional<geometry::CavityVolume>, 2>{
+        {setup.lv_cavity, setup.rv_cavity}},
+      setup.coupling.saddle_point);
+    circulation_ = std::make_unique<circulation::ClosedLoopCirculation>(
+      setup.circulation, setup.heartbeat_period, lv_, rv_);
+  }
+
+  Electromechanics::~Electromechanics() = default;
+
+  std::vector<ConstrainedStepReport>
+  Electromechanics::inflate_to_end_diastole()
+  {
+    std::vector<ConstrainedStepReport> reports;
+    const std::array<double, 2>        start = constrained_->volumes();
+    const std::array<double, 2>        target{
+      {state_[circulation::CirculationState::V_LV] * millilitre,
+              state_[circulation::CirculationState::V_RV] * millilitre}};
+    const bool quasi_static = mechanics_->parameters().quasi_static;
+    mechanics_->set_quasi_static(true);
+    std::fill(mechanics_->active_tension().begin(),
+              mechanics_->active_tension().end(),
+              0.0);
+    const unsigned n = coupling_.inflation_steps;
+    for (unsigned i = 1; i <= n; ++i)
+      {
+        const double f = double(i) / n;
+        reports.push_back(
+          constrained_->solve_step(0,
+                                   {{start[0] + f * (target[0] - start[0]),
+                                     start[1] + f * (target[1] - start[1])}}));
+      }
+    mechanics_->set_quasi_static(quasi_static);
+    // The static solves leave d^n = d^{n-1}: the dynamic run starts at rest.
+    mechanics_->set_displacement(mechanics_->displacement());
+    return reports;
+  }
+
+  void
+  Electromechanics::update_activation()
+  {
+    calcium_ = calcium_transfer_->values(ep_->calcium());
+    for (double &c : calcium_)
+      c *= 1e3; // mM -> uM
+    const std::vector<double> stretch = mechanics_->fiber_stretch();
+    for (unsigned q = 0; q < sl_.size(); ++q)
+      sl_[q] = reference_sl_ * stretch[q];
+    force_->advance(time_step_, calcium_, sl_);
+    std::vector<double>       &tension = mechanics_->active_tension();
+    const std::vector<double> &xi_hat  = mechanics_->quadrature_xi_hat();
+    for (unsigned q = 0; q < tension.size(); ++q)
+      tension[q] = force_->active_tension(q, xi_hat[q]);
+  }
+
+  ConstrainedStepReport
+  Electromechanics::step()
+  {
+    dealii::Timer timer;
+    // 1. EP: N_sub steps of tau [ms].
+    for (unsigned s = 0; s < coupling_.substeps; ++s)
+      ep_->step();
+    const double largest = ep_->potential().linfty_norm();
+    if (!std::isfinite(largest) || largest > 1e3)
+      {
+        std::ostringstream message;
+        message << "electrophysiology diverged: |V| = " << largest
+                << " mV at t = " << time_ + time_step_
+                << " s; try a smaller electrophysiology/time step";
+        throw std::runtime_error(message.str());
+      }
+    split_.electrophysiology += timer.wall_time();
+    timer.restart();
+
+    // 2. Activation at the mechanics quadrature points.
+    update_activation();
+    split_.activation += timer.wall_time();
+    timer.restart();
+
+    // 3. Circulation with p^n.
+    const std::array<double, 2> p = pressures_mmHg();
+    lv_.set_pressure(p[0]);
+    rv_.set_pressure(p[1]);
+    circulation_->advance(time_, time_step_, state_);
+    split_.circulation += timer.wall_time();
+    timer.restart();
+
+    // 4. Mechanics with the volume constraints.
+    const ConstrainedStepReport report = constrained_->solve_step(
+      time_step_,
+      {{state_[circulation::CirculationState::V_LV] * millilitre,
+        state_[circulation::CirculationState::V_RV] * millilitre}});
+    split_.mechanics += timer.wall_time();
+    time_ += time_step_;
+    return report;
+  }
+
+  std::array<double, 2>
+  Electromechanics::pressures_mmHg() const
+  {
+    const std::array<double, 2> p = mechanics_->pressures();
+    return {{p[0] / mmHg, p[1] / mmHg}};
+  }
+
+  std::array<double, 2>
+  Electromechanics::volumes_mL() const
+  {
+    const std::array<double, 2> v = constrained_->volumes();
+    return {{v[0] / millilitre, v[1] / millilitre}};
+  }
+
+  double
+  Electromechanics::total_blood_volume() const
+  {
+    circulation::CirculationState with_3d        = state_;
+    const std::array<double, 2>   v              = volumes_mL();
+    with_3d[circulation::CirculationState::V_LV] = v[0];
+    with_3d[circulation::CirculationState::V_RV] = v[1];
+    return circulation_->total_blood_volume(with_3d);
+  }
+
+  double
+  Electromechanics::peak_active_tension() const
+  {
+    double largest = 0;
+    for (const double T : mechanics_->active_tension())
+      largest = std::max(largest, T);
+    return dealii::Utilities::MPI::max(largest, MPI_COMM_WORLD);
+  }
+
+  double
+  Electromechanics::mean_calcium() const
+  {
+    double sum = 0;
+    for (const double c : calcium_)
+      sum += c;
+    return dealii::Utilities::MPI::sum(sum, MPI_COMM_WORLD) /
+           std::max(1.0,
+                    dealii::Utilities::MPI::sum(double(calcium_.size()),
+                                                MPI_COMM_WORLD));
+  }
+} // namespace solver::coupling
