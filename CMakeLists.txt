@@ -188,8 +188,10 @@ target_include_directories(heartloop_render PRIVATE /usr/include/imgui)
 
 # ---- app --------------------------------------------------------------------
 add_library(heartloop_app STATIC
+  app/circulation_outputs.cc
   app/circulation_plots.cc
   app/compare_command.cc
+  app/coupled_run.cc
   app/ep_command.cc
   app/ep_parameters.cc
   app/field_frames.cc

@@ -86,14 +86,30 @@ namespace solver::coupling
     std::fill(mechanics_->active_tension().begin(),
               mechanics_->active_tension().end(),
               0.0);
-    const unsigned n = coupling_.inflation_steps;
-    for (unsigned i = 1; i <= n; ++i)
+    // Volume steps; a step whose Newton solve fails is halved (at most 6
+    // times over the inflation), from the last accepted state.
+    double   fraction = 0, step = 1.0 / coupling_.inflation_steps;
+    unsigned halvings = 0;
+    while (fraction < 1 - 1e-12)
       {
-        const double f = double(i) / n;
-        reports.push_back(
-          constrained_->solve_step(0,
-                                   {{start[0] + f * (target[0] - start[0]),
-                                     start[1] + f * (target[1] - start[1])}}));
+        const double next = std::min(1.0, fraction + step);
+        try
+          {
+            reports.push_back(constrained_->solve_step(
+              0,
+              {{start[0] + next * (target[0] - start[0]),
+                start[1] + next * (target[1] - start[1])}}));
+            fraction = next;
+          }
+        catch (const mechanics::NewtonDivergence &)
+          {
+            if (++halvings > 6)
+              {
+                mechanics_->set_quasi_static(quasi_static);
+                throw;
+              }
+            step *= 0.5;
+          }
       }
     mechanics_->set_quasi_static(quasi_static);
     // The static solves leave d^n = d^{n-1}: the dynamic run starts at rest.
@@ -164,6 +180,17 @@ namespace solver::coupling
   {
     const std::array<double, 2> p = mechanics_->pressures();
     return {{p[0] / mmHg, p[1] / mmHg}};
+  }
+
+  circulation::ChamberPressures
+  Electromechanics::chamber_pressures() const
+  {
+    circulation::ChamberPressures p =
+      circulation_->chamber_pressures(time_, state_);
+    const std::array<double, 2> multipliers = pressures_mmHg();
+    p.p_LV                                  = multipliers[0];
+    p.p_RV                                  = multipliers[1];
+    return p;
   }
 
   std::array<double, 2>

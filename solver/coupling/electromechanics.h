@@ -75,8 +75,9 @@ namespace solver::coupling
     /**
      * Paper Sec. 2.3: the static inflation of the reference configuration
      * with the residual T_a = 0 to the circulation's V_LV, V_RV (m^3 via
-     * mL), in CouplingParameters::inflation_steps volume steps; the
-     * pressures found are the initial multipliers.
+     * mL), in CouplingParameters::inflation_steps volume steps (a failed
+     * step is halved, at most 6 times); the pressures found are the initial
+     * multipliers.
      * @throws mechanics::NewtonDivergence if a target cannot be reached.
      */
     std::vector<ConstrainedStepReport>
@@ -106,6 +107,11 @@ namespace solver::coupling
     /// p_LV, p_RV [mmHg].
     std::array<double, 2>
     pressures_mmHg() const;
+    /// The four chamber pressures [mmHg]: the atria of the 0D model, the
+    /// ventricles' Lagrange multipliers.
+    circulation::ChamberPressures
+    chamber_pressures() const;
+
     /// V3D_LV, V3D_RV [mL].
     std::array<double, 2>
     volumes_mL() const;

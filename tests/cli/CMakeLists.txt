@@ -158,6 +158,21 @@ heartloop_cli_test(mechanics_one_inflation_step EXIT 0
        --set "mechanics run/rv pressure=1"
   STDOUT "mech_inflate\n$" PRESENT ${WORK}/mech_inflate/plots/edpvr.png)
 
+# The coupled 3D-0D run: one 1-ms SIS step on the 5 mm mesh (EP on the same
+# mesh, no prepacing, no frames) and EP levels out of range. (An unreachable
+# end-diastolic volume takes minutes to be declared: not a test yet, see
+# docs/coupling.md.)
+heartloop_cli_test(run_coupled_one_step EXIT 0
+  ARGS run scenes/electromechanics.prm --out ${WORK}/coupled
+       --set "coupling/duration=0.001" --set "coupling/ep refinements=0"
+       --set "ep run/prepacing beats=0" --set "coupling/frames=false"
+       --set "coupling/inflation steps=1"
+  STDOUT "coupled\n$" PRESENT ${WORK}/coupled/vtu/mechanics_0001.vtu)
+heartloop_cli_test(run_coupled_bad_ep_levels EXIT 2 ONE_LINE
+  ARGS run scenes/electromechanics.prm --out ${WORK}/coupled_levels
+       --set "coupling/ep refinements=5"
+  STDERR "entry 'coupling/ep refinements'" ABSENT ${WORK}/coupled_levels)
+
 heartloop_cli_test(params EXIT 0 ARGS params
   STDOUT "set heartbeat period = 0.8\n.*# unit: mmHg s/mL; default: 0.0075")
 heartloop_cli_test(params_of_scene EXIT 0 ARGS params scenes/circulation_0d_jcp2022.prm
