@@ -1,8 +1,6 @@
 // The SIS time loop of the 3D-0D model.
 #include "solver/coupling/electromechanics.h"
 
-#include "solver/mechanics/mechanics_solver.h"
-
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 

@@ -134,16 +134,18 @@ namespace solver::coupling
     };
     result.pressures = pressures_; // restored on failure
 
+    // Also keeps the volumes in result.volumes: those of the last iterate.
     const auto volume_error = [&](const Vector &u) {
       double error = 0;
       for (unsigned k = 0; k < 2; ++k)
         if (cavities_[k])
-          error =
-            std::max(error,
-                     std::abs(
-                       cavities_[k]->displaced(mechanics_.dof_handler(), u) -
-                       target_volumes[k]) /
-                       std::abs(target_volumes[k]));
+          {
+            result.volumes[k] =
+              cavities_[k]->displaced(mechanics_.dof_handler(), u);
+            error = std::max(error,
+                             std::abs(result.volumes[k] - target_volumes[k]) /
+                               std::abs(target_volumes[k]));
+          }
       return error;
     };
 
@@ -232,10 +234,6 @@ namespace solver::coupling
     mechanics_.accept_step(ghosted);
     mechanics_.set_pressures(pressures_[0], pressures_[1]);
     result.pressures = pressures_;
-    for (unsigned k = 0; k < 2; ++k)
-      if (cavities_[k])
-        result.volumes[k] =
-          cavities_[k]->displaced(mechanics_.dof_handler(), ghosted);
     report.wall_time = timer.wall_time();
     return result;
   }

@@ -44,9 +44,7 @@ namespace solver::geometry
     const dealii::DoFHandler<3>                 &dof_handler,
     const dealii::TrilinosWrappers::MPI::Vector &displacement) const
   {
-    // The surface terms of the gradient cost little beside the value.
-    dealii::TrilinosWrappers::MPI::Vector gradient;
-    return displaced_with_gradient(dof_handler, displacement, gradient);
+    return integrate(dof_handler, displacement, nullptr);
   }
 
   double
@@ -54,6 +52,15 @@ namespace solver::geometry
     const dealii::DoFHandler<3>                 &dof_handler,
     const dealii::TrilinosWrappers::MPI::Vector &displacement,
     dealii::TrilinosWrappers::MPI::Vector       &gradient) const
+  {
+    return integrate(dof_handler, displacement, &gradient);
+  }
+
+  double
+  CavityVolume::integrate(
+    const dealii::DoFHandler<3>                 &dof_handler,
+    const dealii::TrilinosWrappers::MPI::Vector &displacement,
+    dealii::TrilinosWrappers::MPI::Vector       *gradient) const
   {
     const auto             &fe = dof_handler.get_fe();
     const dealii::QGauss<2> quadrature(fe.degree + 1);
@@ -74,13 +81,16 @@ namespace solver::geometry
     std::vector<dealii::Tensor<1, 3>>            g(n_dofs);
     dealii::Vector<double>                       local_gradient(n_dofs);
     const dealii::Tensor<1, 3>                  &h = lid_.normal;
-    // Writable off-rank entries: faces of owned cells touch ghost dofs.
-    dealii::IndexSet relevant;
-    dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-    gradient.reinit(dof_handler.locally_owned_dofs(),
-                    relevant,
-                    dof_handler.get_communicator(),
-                    true);
+    if (gradient != nullptr)
+      {
+        // Writable off-rank entries: faces of owned cells touch ghost dofs.
+        dealii::IndexSet relevant;
+        dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+        gradient->reinit(dof_handler.locally_owned_dofs(),
+                         relevant,
+                         dof_handler.get_communicator(),
+                         true);
+      }
 
     double local = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
@@ -114,6 +124,8 @@ namespace solver::geometry
                     h * (fe_face.quadrature_point(q) + d - lid_.point);
                   const double dx = fe_face.JxW(q);
                   local -= height * (h * c) * dx;
+                  if (gradient == nullptr)
+                    continue;
                   for (unsigned i = 0; i < n_dofs; ++i)
                     {
                       const unsigned a = component[i];
@@ -124,9 +136,11 @@ namespace solver::geometry
                         (h[a] * Ni * (h * c) + height * (h * dc)) * dx;
                     }
                 }
-              gradient.add(dofs, local_gradient);
+              if (gradient != nullptr)
+                gradient->add(dofs, local_gradient);
             }
-    gradient.compress(dealii::VectorOperation::add);
+    if (gradient != nullptr)
+      gradient->compress(dealii::VectorOperation::add);
     return dealii::Utilities::MPI::sum(local, dof_handler.get_communicator());
   }
 

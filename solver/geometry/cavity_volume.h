@@ -93,6 +93,12 @@ namespace solver::geometry
       dealii::types::boundary_id                             base);
 
   private:
+    /// V(d), and dV/dd into @p gradient unless it is null.
+    double
+    integrate(const dealii::DoFHandler<3>                 &dof_handler,
+              const dealii::TrilinosWrappers::MPI::Vector &displacement,
+              dealii::TrilinosWrappers::MPI::Vector       *gradient) const;
+
     std::set<dealii::types::boundary_id> endocardium_;
     CavityLid                            lid_;
   };

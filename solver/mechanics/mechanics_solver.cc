@@ -904,9 +904,9 @@ namespace solver::mechanics
   }
 
   unsigned
-  MechanicsSolver::solve_linear(const Vector &rhs,
-                                Vector       &increment,
-                                NewtonReport &report)
+  MechanicsSolver::solve_tangent(const Vector &rhs,
+                                 Vector       &increment,
+                                 NewtonReport &report)
   {
     dealii::Timer timer;
     const bool    rebuild = !preconditioner_ || !reuse_preconditioner_ ||
@@ -1069,7 +1069,7 @@ namespace solver::mechanics
           {
             Vector rhs(residual_);
             rhs *= -1;
-            n_linear = solve_linear(rhs, increment, report);
+            n_linear = solve_tangent(rhs, increment, report);
           }
         catch (const dealii::SolverControl::NoConvergence &)
           {
@@ -1165,14 +1165,6 @@ namespace solver::mechanics
     return assemble(trial_displacement_,
                     with_tangent,
                     !parameters_.quasi_static);
-  }
-
-  unsigned
-  MechanicsSolver::solve_tangent(const Vector &rhs,
-                                 Vector       &solution,
-                                 NewtonReport &report)
-  {
-    return solve_linear(rhs, solution, report);
   }
 
   void

@@ -241,8 +241,9 @@ namespace solver::mechanics
       return pressure_loads_[k];
     }
 
-    /// Solves K x = @p rhs with the last assembled tangent; returns the
-    /// GMRES iterations and adds the times to @p report.
+    /// Solves K x = @p rhs with the last assembled tangent (GMRES and the
+    /// preconditioner, rebuilt when it no longer works); returns the GMRES
+    /// iterations and adds the set-up and solve times to @p report.
     /// @throws dealii::SolverControl::NoConvergence
     unsigned
     solve_tangent(const Vector &rhs, Vector &solution, NewtonReport &report);
@@ -349,11 +350,6 @@ namespace solver::mechanics
 
     BaseIntegrals
     base_integrals(const Vector &u) const;
-
-    /// Solves K x = rhs (GMRES + the preconditioner, rebuilt when needed);
-    /// GMRES iterations; adds the set-up and solve times to @p report.
-    unsigned
-    solve_linear(const Vector &rhs, Vector &increment, NewtonReport &report);
 
     NewtonReport
     newton(bool dynamic);
