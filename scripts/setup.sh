@@ -9,6 +9,7 @@ build=${BUILD_DIR:-$root/build}
 packages=(
   cmake g++ make pkg-config git
   libdeal.ii-dev openmpi-bin          # FE core: p4est, Trilinos, MPI, ParameterHandler
+  libopenblas0-serial                 # BLAS for MUMPS (the reference BLAS is ~3x slower)
   libvtk9-dev                         # data: VTU/PVD, surfaces (3D modules)
   libosmesa6-dev libimgui-dev libstb-dev libpng-dev fonts-dejavu-core
   libeigen3-dev libgmsh-dev gmsh      # geometry (3D modules)

@@ -16,9 +16,10 @@ namespace solver::mechanics::land2015
 {
   /// Runs up to this many displacement dofs precondition GMRES with a
   /// sparse LU of the tangent (newton/linear solver = direct), larger ones
-  /// with AMG: near incompressibility AMG needs hundreds of iterations, but
-  /// the LU's fill-in grows faster than the problem.
-  constexpr unsigned max_direct_dofs = 40000;
+  /// with AMG: near incompressibility AMG needs hundreds of iterations (and
+  /// does not converge for Q2 at 67 000 dofs); MUMPS's nested-dissection
+  /// LU still factors the ellipsoid's Q2 at r = 3 in memory.
+  constexpr unsigned max_direct_dofs = 150000;
 
   /// One run of the benchmark: which problem, on which mesh, with which
   /// element and bulk modulus, in how many load steps.

@@ -161,7 +161,7 @@ namespace solver::mechanics
                       Selection("amg|direct"),
                       "Preconditioner of GMRES: amg (Trilinos ML with the "
                       "rigid-body modes; scales) or direct (sparse LU of the "
-                      "tangent, Amesos KLU; small, nearly incompressible "
+                      "tangent, MUMPS via Amesos; nearly incompressible "
                       "problems)");
     prm.leave_subsection();
     prm.leave_subsection();

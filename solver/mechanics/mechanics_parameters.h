@@ -59,7 +59,7 @@ namespace solver::mechanics
     bool     line_search;
     double   linear_tolerance; ///< GMRES relative residual
     unsigned max_linear_iterations;
-    /// GMRES preconditioned by a sparse LU of the tangent (Amesos KLU)
+    /// GMRES preconditioned by a sparse LU of the tangent (MUMPS via Amesos)
     /// instead of AMG: for small, nearly incompressible problems (Q2 with a
     /// large bulk modulus), where AMG needs hundreds of iterations.
     bool direct_solver;

@@ -909,14 +909,18 @@ namespace solver::mechanics
                                  NewtonReport &report)
   {
     dealii::Timer timer;
-    const bool    rebuild = !preconditioner_ || !reuse_preconditioner_ ||
+    const bool    direct  = parameters_.newton.direct_solver;
+    const bool    rebuild = (direct ? !direct_solver_ : !preconditioner_) ||
+                         !reuse_preconditioner_ ||
                          last_gmres_iterations_ > 1.5 * fresh_gmres_iterations_;
     if (rebuild && parameters_.newton.direct_solver)
       {
         direct_control_ = std::make_unique<dealii::SolverControl>(1, 0);
         direct_solver_ =
           std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
-            *direct_control_);
+            *direct_control_,
+            dealii::TrilinosWrappers::SolverDirect::AdditionalData(
+              false, "Amesos_Mumps"));
         direct_solver_->initialize(tangent_);
         report.preconditioner_time += timer.wall_time();
         timer.restart();
@@ -981,8 +985,8 @@ namespace solver::mechanics
         report.preconditioner_time += timer.wall_time();
         timer.restart();
       }
-    // Later iterations of this Newton solve reuse it while GMRES needs at
-    // most 1.5 times the iterations it needed right after the set-up.
+    // Later solves reuse it while GMRES needs at most 1.5 times the
+    // iterations it needed right after the set-up.
     reuse_preconditioner_ = true;
 
     increment.reinit(residual_);
@@ -1004,6 +1008,15 @@ namespace solver::mechanics
                       DirectPreconditioner{*direct_solver_});
         else
           gmres.solve(op, increment, rhs, *preconditioner_);
+      }
+    catch (const dealii::SolverControl::NoConvergence &)
+      {
+        report.linear_solve_time += timer.wall_time();
+        if (rebuild)
+          throw;
+        // A preconditioner kept from an older tangent: once more, fresh.
+        reuse_preconditioner_ = false;
+        return solve_tangent(rhs, increment, report);
       }
     catch (...)
       {
@@ -1154,8 +1167,11 @@ namespace solver::mechanics
   void
   MechanicsSolver::begin_step(const double time_step)
   {
-    time_step_            = time_step;
-    reuse_preconditioner_ = false;
+    time_step_ = time_step;
+    // The sparse LU factors are kept across steps (the 1.5x rule of
+    // solve_tangent() renews them); AMG, cheap to rebuild, starts fresh.
+    if (!parameters_.newton.direct_solver)
+      reuse_preconditioner_ = false;
   }
 
   bool
