@@ -117,7 +117,7 @@ set_tests_properties(mechanics_solver.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 heartloop_unit_test(coupling_tests MPI
-  SOURCES coupling/volume_constraint_test.cc
+  SOURCES coupling/volume_constraint_test.cc coupling/deformation_recovery_test.cc
   LIBRARIES heartloop_coupling heartloop_land2015)
 add_test(NAME coupling.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:coupling_tests>)

@@ -27,6 +27,12 @@ namespace solver::coupling
                       Integer(1, 1000),
                       "N_sub: EP steps per mechanics/circulation step, "
                       "Delta t = N_sub * electrophysiology/time step");
+    prm.declare_entry("mechano-electric feedback",
+                      "true",
+                      Bool(),
+                      "Monodomain on the deformed configuration, "
+                      "J F^-1 D F^-T with F from the L2-projected grad d "
+                      "(paper eq. (2)); updated every mechanics step");
     prm.declare_entry("inflation steps",
                       "4",
                       Integer(1, 100),
@@ -61,13 +67,14 @@ namespace solver::coupling
   CouplingParameters::parse(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("coupling");
-    enabled         = prm.get_bool("enabled");
-    ep_refinements  = prm.get_integer("ep refinements");
-    substeps        = prm.get_integer("substeps");
-    inflation_steps = prm.get_integer("inflation steps");
-    duration        = prm.get_double("duration");
-    output_interval = prm.get_double("output interval");
-    frames          = prm.get_bool("frames");
+    enabled                   = prm.get_bool("enabled");
+    ep_refinements            = prm.get_integer("ep refinements");
+    substeps                  = prm.get_integer("substeps");
+    inflation_steps           = prm.get_integer("inflation steps");
+    mechano_electric_feedback = prm.get_bool("mechano-electric feedback");
+    duration                  = prm.get_double("duration");
+    output_interval           = prm.get_double("output interval");
+    frames                    = prm.get_bool("frames");
     prm.enter_subsection("saddle point");
     saddle_point.increment_tolerance = prm.get_double("increment tolerance");
     saddle_point.volume_tolerance    = prm.get_double("volume tolerance");

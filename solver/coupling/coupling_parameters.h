@@ -19,6 +19,11 @@ namespace solver::coupling
     /// N_sub: EP steps tau (electrophysiology/time step) per mechanics and
     /// circulation step Delta t = N_sub tau (paper: 500 us / 50 us = 10).
     unsigned substeps;
+    /// Mechano-electric feedback: the monodomain on the deformed
+    /// configuration, J F^-1 D F^-T with F recovered from d^n after every
+    /// mechanics step (paper eq. (2), Sec. 3.1). Reassembles the EP
+    /// matrices once per Delta t (their AMG is kept while it works).
+    bool mechano_electric_feedback;
     /// Load steps of the end-diastolic inflation to the circulation's
     /// initial V_LV, V_RV (paper Sec. 2.3).
     unsigned inflation_steps;

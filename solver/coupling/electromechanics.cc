@@ -67,6 +67,11 @@ namespace solver::coupling
       setup.coupling.saddle_point);
     circulation_ = std::make_unique<circulation::ClosedLoopCirculation>(
       setup.circulation, setup.heartbeat_period, lv_, rv_);
+    if (coupling_.mechano_electric_feedback)
+      deformation_ =
+        std::make_unique<DeformationRecovery>(mechanics_->dof_handler(),
+                                              mechanics_->mapping(),
+                                              ep_->dof_handler());
   }
 
   Electromechanics::~Electromechanics() = default;
@@ -112,7 +117,17 @@ namespace solver::coupling
     mechanics_->set_quasi_static(quasi_static);
     // The static solves leave d^n = d^{n-1}: the dynamic run starts at rest.
     mechanics_->set_displacement(mechanics_->displacement());
+    update_deformation();
     return reports;
+  }
+
+  void
+  Electromechanics::update_deformation()
+  {
+    if (!deformation_)
+      return;
+    deformation_->update(mechanics_->displacement());
+    ep_->set_deformation(deformation_->deformation_gradient());
   }
 
   void
@@ -169,6 +184,11 @@ namespace solver::coupling
       {{state_[circulation::CirculationState::V_LV] * millilitre,
         state_[circulation::CirculationState::V_RV] * millilitre}});
     split_.mechanics += timer.wall_time();
+    timer.restart();
+
+    // 5. Mechano-electric feedback for the next EP steps.
+    update_deformation();
+    split_.electrophysiology += timer.wall_time();
     time_ += time_step_;
     return report;
   }

@@ -7,6 +7,7 @@
 #include "solver/circulation/circulation_parameters.h"
 #include "solver/circulation/closed_loop_circulation.h"
 #include "solver/coupling/coupling_parameters.h"
+#include "solver/coupling/deformation_recovery.h"
 #include "solver/coupling/point_transfer.h"
 #include "solver/coupling/volume_constrained_mechanics.h"
 #include "solver/ep/monodomain_solver.h"
@@ -61,9 +62,9 @@ namespace solver::coupling
    * replicated). The paper orders (Circ) after (Mec-Coupl); both read the
    * same data: the circulation step uses the pressures of the previous
    * mechanics solve and its volumes are the targets of the next.
-   *
-   * Mechano-electric feedback (J F^{-1} D F^{-T}) is not applied yet: the
-   * monodomain runs on the reference configuration (named in docs).
+   * 5. (MEF) with coupling/mechano-electric feedback, grad d^{n+1}
+   *    recovered on the EP mesh (DeformationRecovery): the next N_sub EP
+   *    steps use J F^{-1} D F^{-T} and J M.
    */
   class Electromechanics
   {
@@ -149,6 +150,9 @@ namespace solver::coupling
   private:
     void
     update_activation();
+    /// MEF: the EP matrices from the current displacement.
+    void
+    update_deformation();
 
     CouplingParameters                                  coupling_;
     double                                              time_step_, time_ = 0;
@@ -158,6 +162,7 @@ namespace solver::coupling
     std::unique_ptr<activation::ActiveForceModel>       force_;
     std::unique_ptr<PointTransfer>                      calcium_transfer_;
     std::unique_ptr<VolumeConstrainedMechanics>         constrained_;
+    std::unique_ptr<DeformationRecovery>                deformation_;
     circulation::PrescribedPressureVentricle            lv_, rv_;
     std::unique_ptr<circulation::ClosedLoopCirculation> circulation_;
     circulation::CirculationState                       state_;

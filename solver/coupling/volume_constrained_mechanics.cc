@@ -235,6 +235,14 @@ namespace solver::coupling
     mechanics_.set_pressures(pressures_[0], pressures_[1]);
     result.pressures = pressures_;
     report.wall_time = timer.wall_time();
+    if (verbose && root)
+      std::fprintf(stderr,
+                   "  coupled step: %.2f s (assembly %.2f, preconditioner "
+                   "%.2f, linear solves %.2f)\n",
+                   report.wall_time,
+                   report.assembly_time,
+                   report.preconditioner_time,
+                   report.linear_solve_time);
     return result;
   }
 } // namespace solver::coupling

@@ -375,17 +375,29 @@ namespace solver::ep
   void
   MonodomainSolver::assemble_matrices()
   {
-    dealii::DynamicSparsityPattern pattern(locally_relevant_);
-    dealii::DoFTools::make_sparsity_pattern(*dof_handler_, pattern);
-    dealii::SparsityTools::distribute_sparsity_pattern(pattern,
-                                                       locally_owned_,
-                                                       communicator_,
-                                                       locally_relevant_);
-    mass_matrix_.reinit(locally_owned_, locally_owned_, pattern, communicator_);
-    stiffness_matrix_.reinit(locally_owned_,
-                             locally_owned_,
-                             pattern,
-                             communicator_);
+    if (mass_matrix_.m() == 0)
+      {
+        dealii::DynamicSparsityPattern pattern(locally_relevant_);
+        dealii::DoFTools::make_sparsity_pattern(*dof_handler_, pattern);
+        dealii::SparsityTools::distribute_sparsity_pattern(pattern,
+                                                           locally_owned_,
+                                                           communicator_,
+                                                           locally_relevant_);
+        mass_matrix_.reinit(locally_owned_,
+                            locally_owned_,
+                            pattern,
+                            communicator_);
+        stiffness_matrix_.reinit(locally_owned_,
+                                 locally_owned_,
+                                 pattern,
+                                 communicator_);
+        system_matrix_.reinit(mass_matrix_);
+      }
+    else // a new deformation: same pattern
+      {
+        mass_matrix_      = 0;
+        stiffness_matrix_ = 0;
+      }
 
     dealii::FEValues<3> fe_values(dof_handler_->get_fe(),
                                   dealii::QGauss<3>(n_quadrature_points_1d),
@@ -420,6 +432,7 @@ namespace solver::ep
     dealii::FullMatrix<double> cell_mass(n_dofs_per_cell, n_dofs_per_cell);
     dealii::FullMatrix<double> cell_stiffness(n_dofs_per_cell, n_dofs_per_cell);
     std::vector<global_dof_index> dofs(n_dofs_per_cell);
+    bool                          inverted = false;
     for (const auto &cell : dof_handler_->active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -450,9 +463,11 @@ namespace solver::ep
                   D += sigma[k] / (Fa * Fa) * dealii::outer_product(Fa, Fa);
                 }
               const double J = dealii::determinant(F[q]);
-              AssertThrow(J > 0,
-                          dealii::ExcMessage("deformation gradient with "
-                                             "det F <= 0"));
+              if (!(J > 0)) // reported on all ranks after the loop
+                {
+                  inverted = true;
+                  continue;
+                }
               const dealii::Tensor<2, 3> F_inverse = dealii::invert(F[q]);
               const dealii::Tensor<2, 3> D_reference =
                 (scale * J) * F_inverse * D * dealii::transpose(F_inverse);
@@ -477,6 +492,10 @@ namespace solver::ep
         }
     mass_matrix_.compress(dealii::VectorOperation::add);
     stiffness_matrix_.compress(dealii::VectorOperation::add);
+    AssertThrow(dealii::Utilities::MPI::max(inverted ? 1 : 0, communicator_) ==
+                  0,
+                dealii::ExcMessage("deformation gradient with det F <= 0 on "
+                                   "the electrophysiology mesh"));
     matrices_assembled_ = true;
     system_alpha_       = 0;
   }
@@ -484,16 +503,24 @@ namespace solver::ep
   void
   MonodomainSolver::build_system(const double alpha)
   {
-    system_matrix_.copy_from(stiffness_matrix_);
+    // In place (the AMG refers to this matrix).
+    system_matrix_ = 0;
+    system_matrix_.add(1.0, stiffness_matrix_);
     system_matrix_.add(alpha / parameters_.time_step, mass_matrix_);
-
-    dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-    amg_data.elliptic              = true;
-    amg_data.higher_order_elements = false;
-    amg_data.smoother_sweeps       = 1;
-    amg_data.aggregation_threshold = 0.02;
-    preconditioner_.initialize(system_matrix_, amg_data);
     system_alpha_ = alpha;
+
+    if (alpha != preconditioner_alpha_ || rebuild_preconditioner_)
+      {
+        dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+        amg_data.elliptic              = true;
+        amg_data.higher_order_elements = false;
+        amg_data.smoother_sweeps       = 1;
+        amg_data.aggregation_threshold = 0.02;
+        preconditioner_.initialize(system_matrix_, amg_data);
+        preconditioner_alpha_   = alpha;
+        rebuild_preconditioner_ = false;
+        fresh_n_iterations_     = 0;
+      }
   }
 
   void
@@ -530,7 +557,7 @@ namespace solver::ep
     mass_matrix_.vmult(rhs_, work_);
 
     // 3. Implicit diffusion.
-    if (system_alpha_ != alpha)
+    if (system_alpha_ != alpha || rebuild_preconditioner_)
       build_system(alpha);
     double *guess = work_.begin();
     for (unsigned i = 0; i < n_owned; ++i)
@@ -548,6 +575,10 @@ namespace solver::ep
     update_activation_times(previous_potential_);
 
     last_n_iterations_ = control.last_step();
+    if (fresh_n_iterations_ == 0)
+      fresh_n_iterations_ = last_n_iterations_;
+    else if (last_n_iterations_ > 1.5 * fresh_n_iterations_ + 2)
+      rebuild_preconditioner_ = true;
     total_n_iterations_ += last_n_iterations_;
     ++n_steps_;
     time_          = next_time;

@@ -112,7 +112,8 @@ namespace solver::ep
 
     /**
      * Uses @p F for the diffusion and mass terms from the next step on
-     * (reassembly and a new AMG). An empty function means F = I.
+     * (reassembly in place; the AMG is kept while CG converges about as
+     * fast as with a fresh one). An empty function means F = I.
      * @param[in] F copied; anything it refers to must outlive its use.
      */
     void
@@ -221,7 +222,12 @@ namespace solver::ep
     dealii::TrilinosWrappers::SparseMatrix    system_matrix_;
     dealii::TrilinosWrappers::PreconditionAMG preconditioner_;
     double system_alpha_; ///< alpha of system_matrix_, 0: not built
-    bool   matrices_assembled_;
+    /// CG iterations right after the AMG set-up; a later deformation keeps
+    /// the AMG while CG needs at most 1.5 times as many (plus 2).
+    unsigned fresh_n_iterations_     = 0;
+    double   preconditioner_alpha_   = 0; ///< alpha the AMG was built for
+    bool     rebuild_preconditioner_ = true;
+    bool     matrices_assembled_;
 
     std::unique_ptr<Ttp06Kernel> cells_;
 
