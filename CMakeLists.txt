@@ -160,10 +160,16 @@ add_library(heartloop_mechanics STATIC
 heartloop_setup_dealii_target(heartloop_mechanics)
 target_link_libraries(heartloop_mechanics heartloop_mechanics_material heartloop_fibers heartloop_core)
 
+# Shape and stress biomarkers of the deformed wall (paper Sec. 4.2-4.3).
+add_library(heartloop_wall_analysis STATIC solver/analysis/wall_motion.cc)
+heartloop_setup_dealii_target(heartloop_wall_analysis)
+target_link_libraries(heartloop_wall_analysis heartloop_mechanics heartloop_geometry)
+
 # The 3D-0D coupling: volume constraints with the pressures as Lagrange
 # multipliers (paper Sec. 3.2, Appendix C).
 add_library(heartloop_coupling STATIC
   solver/coupling/coupling_parameters.cc
+  solver/coupling/deformation_recovery.cc
   solver/coupling/electromechanics.cc
   solver/coupling/point_transfer.cc
   solver/coupling/volume_constrained_mechanics.cc)
@@ -189,6 +195,7 @@ target_include_directories(heartloop_render PRIVATE /usr/include/imgui)
 # ---- app --------------------------------------------------------------------
 add_library(heartloop_app STATIC
   app/circulation_outputs.cc
+  app/wall_outputs.cc
   app/circulation_plots.cc
   app/compare_command.cc
   app/coupled_run.cc
@@ -210,7 +217,7 @@ add_library(heartloop_app STATIC
 heartloop_setup_dealii_target(heartloop_app)
 target_link_libraries(heartloop_app
   heartloop_circulation heartloop_geometry heartloop_fibers heartloop_ep heartloop_mechanics heartloop_land2015
-  heartloop_coupling heartloop_activation heartloop_analysis heartloop_render CLI11::CLI11
+  heartloop_coupling heartloop_activation heartloop_analysis heartloop_wall_analysis heartloop_render CLI11::CLI11
   nlohmann_json::nlohmann_json)
 
 add_executable(heartloop app/main.cc)

@@ -4,6 +4,7 @@
 #include "app/circulation_outputs.h"
 #include "app/exit_codes.h"
 #include "app/field_frames.h"
+#include "app/wall_outputs.h"
 #include "solver/activation/rdq18_ann.h"
 #include "solver/circulation/state_file.h"
 #include "solver/core/input_error.h"
@@ -161,9 +162,13 @@ namespace app
                                       resolved.str());
       }
 
-    // 4. The SIS loop; the trace holds the 0D state with the multipliers.
-    CirculationTrace trace;
-    const auto       sample = [&]() {
+    // 4. The SIS loop; the trace holds the 0D state with the multipliers,
+    // the wall trace LFS/WT/stress samples at the same times.
+    CirculationTrace                   trace;
+    WallTrace                          wall;
+    const solver::analysis::WallMotion wall_motion(model->mechanics());
+    const auto                         sample = [&]() {
+      wall.push_back(wall_motion.measure());
       trace.time.push_back(model->time());
       trace.states.push_back(model->circulation_state());
       trace.pressures.push_back(model->chamber_pressures());
@@ -249,6 +254,8 @@ namespace app
       output(); // the last accepted mechanics state, the EP state reached
 
     // 5. Records (also after a failure: what exists).
+    const std::pair<double, double> activation =
+      total_activation_time(model->electrophysiology());
     if (is_root)
       {
         std::ostringstream pvd;
@@ -262,9 +269,16 @@ namespace app
                                               trace.time.back());
         solver::core::TimeParameters time = parameters.time;
         time.time_step                    = dt;
-        solver::io::AtomicFile::write(
-          out / "biomarkers.json",
-          biomarkers_json(trace, time, scene_file).dump(2) + "\n");
+        nlohmann::ordered_json biomarkers =
+          biomarkers_json(trace, time, scene_file);
+        biomarkers["tissue"] = wall_biomarkers_json(trace,
+                                                    wall,
+                                                    time.n_steps_per_beat(),
+                                                    activation);
+        solver::io::AtomicFile::write(out / "biomarkers.json",
+                                      biomarkers.dump(2) + "\n");
+        write_wall_csv(trace, wall, out / "wall_traces.csv");
+        write_report(biomarkers, out);
         if (parameters.plots.enabled && trace.size() > 1)
           {
             HeartloopParameters plotted = parameters;

@@ -228,12 +228,12 @@ namespace solver::geometry
             base_height >= lv_endocardium.radius_z)
           throw core::InputError("geometry/base height",
                                  "the basal plane must cut the LV cavity");
-        // Coarser tetrahedra split into hexahedra tangled on the curved
-        // walls (seen at a full wall thickness).
-        if (mesh_size >
-            0.5 * (lv_epicardium.radius_x - lv_endocardium.radius_x))
+        // Tetrahedra larger than the LV wall leave it without an interior
+        // node (and none across the thinner RV wall); 10 mm still meshes
+        // with a minimum scaled Jacobian of 0.10 (docs/geometry.md).
+        if (mesh_size > lv_epicardium.radius_x - lv_endocardium.radius_x)
           throw core::InputError("geometry/mesh size",
-                                 "must be at most half the LV wall thickness");
+                                 "must be at most the LV wall thickness");
       }
   }
 } // namespace solver::geometry

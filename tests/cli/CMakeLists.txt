@@ -108,8 +108,8 @@ heartloop_cli_test(mesh_missing_file EXIT 2 ONE_LINE
   ARGS mesh ${DATA}/mesh_file.prm --out ${WORK}/mesh_missing_file --set "geometry/mesh file=nope.msh"
   STDERR "entry 'geometry/mesh file': 'nope.msh' not found" ABSENT ${WORK}/mesh_missing_file)
 heartloop_cli_test(mesh_too_coarse EXIT 2 ONE_LINE
-  ARGS mesh scenes/biventricle.prm --out ${WORK}/mesh_coarse --set "geometry/mesh size=8"
-  STDERR "entry 'geometry/mesh size': must be at most half the LV wall thickness" ABSENT ${WORK}/mesh_coarse)
+  ARGS mesh scenes/biventricle.prm --out ${WORK}/mesh_coarse --set "geometry/mesh size=12"
+  STDERR "entry 'geometry/mesh size': must be at most the LV wall thickness" ABSENT ${WORK}/mesh_coarse)
 heartloop_cli_test(mesh_bad_lid EXIT 2 ONE_LINE
   ARGS mesh scenes/biventricle.prm --out ${WORK}/mesh_bad_lid --set "geometry/cavity lids/rv lid=1, 2"
   STDERR "--set: entry 'geometry/cavity lids/rv lid': expected 'auto' or six numbers" ABSENT ${WORK}/mesh_bad_lid)
@@ -158,16 +158,24 @@ heartloop_cli_test(mechanics_one_inflation_step EXIT 0
        --set "mechanics run/rv pressure=1"
   STDOUT "mech_inflate\n$" PRESENT ${WORK}/mech_inflate/plots/edpvr.png)
 
-# The coupled 3D-0D run: one 1-ms SIS step on the 5 mm mesh (EP on the same
-# mesh, no prepacing, no frames) and EP levels out of range. (An unreachable
+# The coupled 3D-0D run: one 1-ms SIS step of scenes/electromechanics.prm
+# with AMG on the 10 mm mesh (EP on the same mesh, no prepacing, no
+# frames) and EP levels out of range. (An unreachable
 # end-diastolic volume takes minutes to be declared: not a test yet, see
 # docs/coupling.md.)
 heartloop_cli_test(run_coupled_one_step EXIT 0
   ARGS run scenes/electromechanics.prm --out ${WORK}/coupled
        --set "coupling/duration=0.001" --set "coupling/ep refinements=0"
        --set "ep run/prepacing beats=0" --set "coupling/frames=false"
-       --set "coupling/inflation steps=1"
+       --set "coupling/inflation steps=1" --set "geometry/mesh size=10"
+       --set "mechanics/newton/linear solver=amg"
   STDOUT "coupled\n$" PRESENT ${WORK}/coupled/vtu/mechanics_0001.vtu)
+# The README's demo scene for one 5-ms step with every output: frames,
+# wall traces, biomarkers and report.md.
+heartloop_cli_test(run_demo_one_step EXIT 0
+  ARGS run scenes/demo.prm --out ${WORK}/demo
+       --set "coupling/duration=0.005" --set "ep run/prepacing beats=0"
+  STDOUT "demo\n$" PRESENT ${WORK}/demo/report.md)
 heartloop_cli_test(run_coupled_bad_ep_levels EXIT 2 ONE_LINE
   ARGS run scenes/electromechanics.prm --out ${WORK}/coupled_levels
        --set "coupling/ep refinements=5"

@@ -1,9 +1,12 @@
 // A short coupled 3D-0D run (solver/coupling/electromechanics.h) on a coarse
 // biventricle: the end-diastolic inflation reaches the circulation's
 // volumes, every step meets the volume constraints, the total blood volume
-// (0D compartments + 3D cavities) is conserved, and the 0D state is the same
-// on every rank. Runs on 1 and 2 ranks.
+// (0D compartments + 3D cavities) is conserved, the 0D state is the same
+// on every rank, and the wall-motion probe measures the reference geometry.
+// Runs on 1 and 2 ranks.
 #include "solver/coupling/electromechanics.h"
+
+#include "solver/analysis/wall_motion.h"
 
 #include "app/heartloop_parameters.h"
 #include "solver/activation/rdq18_ann.h"
@@ -72,7 +75,20 @@ namespace
       std::nullopt};
     Electromechanics model(setup, parameters.circulation.initial_state);
 
+    // The wall of the reference configuration: the LV endocardial apex at
+    // z = -55 mm below the base z = 0; on the mid-ventricular slice
+    // z = -27.5 mm the ellipsoids (25, 25, 55) and (35, 35, 62) are 9.72 mm
+    // apart (a polyhedral surface of 5 mm tetrahedra: within 1 mm).
+    const solver::analysis::WallMotion wall(model.mechanics());
+    const solver::analysis::WallSample reference = wall.measure();
+    EXPECT_NEAR(reference.apico_basal_length, 55, 1);
+    EXPECT_NEAR(reference.wall_thickness, 9.72, 1);
+
     const auto inflation = model.inflate_to_end_diastole();
+    // Inflation stretches the wall: longer, thinner.
+    const solver::analysis::WallSample inflated = wall.measure();
+    EXPECT_GT(inflated.apico_basal_length, reference.apico_basal_length);
+    EXPECT_LT(inflated.wall_thickness, reference.wall_thickness);
     ASSERT_EQ(inflation.size(), 1u);
     const auto                 &c0 = model.circulation_state();
     const std::array<double, 2> v0 = model.volumes_mL();

@@ -1,6 +1,6 @@
 // A coarse idealized biventricle and default fiber parameters for the fiber
-// tests: mesh size 8 mm (the scene's check asks for at most half the LV wall,
-// 5 mm; the tests trade accuracy for seconds per case).
+// tests: mesh size 8 mm (the scenes default to 5 mm; the tests trade accuracy
+// for seconds per case).
 #pragma once
 
 #include "solver/fibers/fiber_parameters.h"

@@ -1,0 +1,65 @@
+// Shape and stress biomarkers of the deformed biventricle (paper Sec. 4.2,
+// Table 1: LFS and WT; Sec. 4.3: the mean, min and max of S_ff, S_ss, S_nn).
+#pragma once
+
+#include "solver/mechanics/mechanics_solver.h"
+
+#include <array>
+#include <vector>
+
+namespace solver::analysis
+{
+  /// One sample of the deformed wall.
+  struct WallSample
+  {
+    /// Apico-basal distance L: the mean height of the base minus the height
+    /// of the LV endocardial apex (paper Sec. 4.2) [mm].
+    double apico_basal_length;
+    /// LV wall thickness T on the mid-ventricular slice: mean distance of
+    /// the epicardium from the LV axis minus that of the endocardium, on the
+    /// lateral (free) wall [mm].
+    double wall_thickness;
+    /// Volume-weighted mean, min and max over the cells of S_ff, S_ss, S_nn
+    /// (cell averages, paper Sec. 4.3) [kPa].
+    std::array<std::array<double, 3>, 3> stress; // [f|s|n][mean|min|max]
+  };
+
+  /**
+   * Measures WallSample on the mechanics mesh of the idealized (or any
+   * base-at-the-top) biventricle: the long axis is z, the base is the
+   * boundary with id geometry::boundary_id::base. Chosen in the reference
+   * configuration, once: the LV endocardial apex (the vertex of lowest z),
+   * and the mid-ventricular slice, the faces of the LV endocardium and the
+   * epicardium whose centres lie within half a slab width of the height
+   * halfway between that apex and the base, on the side of the LV away from
+   * the RV (x below the LV axis). Collective.
+   */
+  class WallMotion
+  {
+  public:
+    explicit WallMotion(const mechanics::MechanicsSolver &mechanics);
+
+    /// The wall at the mechanics solver's current displacement.
+    WallSample
+    measure() const;
+
+  private:
+    const mechanics::MechanicsSolver &mechanics_;
+    bool                              owns_apex_ = false;
+    unsigned                          apex_cell_ = 0, apex_vertex_ = 0;
+    double                            slice_height_ = 0, slab_ = 0;
+    double                            lv_axis_x_ = 0;
+  };
+
+  /// LFS = (L_0 - L) / L_0 and WT = (T - T_0) / T (paper Sec. 4.2, as
+  /// printed: WT divides by the end-systolic T) [%], from the samples at the
+  /// start of the beat (index @p start) and at end systole (@p end).
+  struct ShorteningAndThickening
+  {
+    double lfs_percent, wt_percent;
+  };
+  ShorteningAndThickening
+  shortening_and_thickening(const std::vector<WallSample> &samples,
+                            std::size_t                    start,
+                            std::size_t                    end);
+} // namespace solver::analysis
