@@ -139,14 +139,18 @@ namespace app
     catch (const NewtonDivergence &failure)
       {
         std::ostringstream message;
-        message << "error: entry 'circulation/initial state/V_LV': the "
-                   "end-diastolic inflation does not reach V_LV = "
+        message << "the end-diastolic inflation does not reach V_LV = "
                 << initial_state[CirculationState::V_LV]
                 << " mL, V_RV = " << initial_state[CirculationState::V_RV]
                 << " mL from the unloaded geometry (LV " << unloaded[0]
                 << " mL, RV " << unloaded[1] << " mL): " << failure.what()
                 << "; choose volumes this geometry can hold";
-        say(message.str());
+        // Located at the scene line that set V_LV (or --set).
+        say("error: " +
+            std::string(scene
+                          .locate(solver::core::InputError(
+                            "circulation/initial state/V_LV", message.str()))
+                          .what()));
         return bad_input;
       }
 

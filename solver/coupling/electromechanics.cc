@@ -4,6 +4,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -14,7 +15,10 @@ namespace solver::coupling
   {
     constexpr double mmHg       = 133.322387415; // Pa
     constexpr double millilitre = 1e-6;          // m^3
-  }                                              // namespace
+    /// Above this end-diastolic pressure an inflation target is declared
+    /// unreachable [mmHg].
+    constexpr double max_diastolic_pressure_mmHg = 50;
+  } // namespace
 
   Electromechanics::Electromechanics(
     const ElectromechanicsSetup         &setup,
@@ -112,6 +116,21 @@ namespace solver::coupling
                 throw;
               }
             step *= 0.5;
+            continue;
+          }
+        // Diastolic pressures stay below a few tens of mmHg even in heart
+        // failure: a target that needs more is out of this geometry's reach
+        // (and Newton would only fail later, slowly).
+        const std::array<double, 2> p = pressures_mmHg();
+        if (std::max(p[0], p[1]) > max_diastolic_pressure_mmHg)
+          {
+            mechanics_->set_quasi_static(quasi_static);
+            std::ostringstream message;
+            message << "the inflation passed " << max_diastolic_pressure_mmHg
+                    << " mmHg (p_LV " << p[0] << ", p_RV " << p[1]
+                    << " mmHg at " << 100 * fraction
+                    << " % of the volume change)";
+            throw mechanics::NewtonDivergence(message.str(), {});
           }
       }
     mechanics_->set_quasi_static(quasi_static);

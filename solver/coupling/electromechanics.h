@@ -79,7 +79,8 @@ namespace solver::coupling
      * mL), in CouplingParameters::inflation_steps volume steps (a failed
      * step is halved, at most 6 times); the pressures found are the initial
      * multipliers.
-     * @throws mechanics::NewtonDivergence if a target cannot be reached.
+     * @throws mechanics::NewtonDivergence if a target cannot be reached:
+     *   Newton fails after 6 halvings, or a pressure passes 50 mmHg.
      */
     std::vector<ConstrainedStepReport>
     inflate_to_end_diastole();

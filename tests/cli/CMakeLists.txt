@@ -160,9 +160,7 @@ heartloop_cli_test(mechanics_one_inflation_step EXIT 0
 
 # The coupled 3D-0D run: one 1-ms SIS step of scenes/electromechanics.prm
 # with AMG on the 10 mm mesh (EP on the same mesh, no prepacing, no
-# frames) and EP levels out of range. (An unreachable
-# end-diastolic volume takes minutes to be declared: not a test yet, see
-# docs/coupling.md.)
+# frames), an unreachable end-diastolic volume, EP levels out of range.
 heartloop_cli_test(run_coupled_one_step EXIT 0
   ARGS run scenes/electromechanics.prm --out ${WORK}/coupled
        --set "coupling/duration=0.001" --set "coupling/ep refinements=0"
@@ -176,6 +174,10 @@ heartloop_cli_test(run_demo_one_step EXIT 0
   ARGS run scenes/demo.prm --out ${WORK}/demo
        --set "coupling/duration=0.005" --set "ep run/prepacing beats=0"
   STDOUT "demo\n$" PRESENT ${WORK}/demo/report.md)
+heartloop_cli_test(run_coupled_unreachable_volume EXIT 2 ONE_LINE
+  ARGS run scenes/demo.prm --out ${WORK}/coupled_unreachable
+       --set "circulation/initial state/V_LV=400" --set "ep run/prepacing beats=0"
+  STDERR "--set: entry .circulation/initial state/V_LV.: the end-diastolic inflation does not reach V_LV = 400 mL.*passed 50 mmHg" ABSENT ${WORK}/coupled_unreachable)
 heartloop_cli_test(run_coupled_bad_ep_levels EXIT 2 ONE_LINE
   ARGS run scenes/electromechanics.prm --out ${WORK}/coupled_levels
        --set "coupling/ep refinements=5"
