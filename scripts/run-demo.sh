@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# Set-up (scripts/setup.sh), then the default scene; the last line printed is
-# the output folder.
+# Set-up (scripts/setup.sh), then the default scene, scenes/demo.prm: one
+# heartbeat of the coupled 3D-0D model on a coarse biventricle, on every core
+# (about 10 minutes on 2; --oversubscribe: nproc may count hardware threads).
+# The last line printed is the output folder, with
+# report.md, plots/, images/ and electromechanics.pvd (ParaView).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
 cd "$root"
-"${BUILD_DIR:-$root/build}/heartloop" run scenes/circulation_0d.prm
+if [ "$(id -u)" -eq 0 ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fi
+mpirun --oversubscribe -np "$(nproc)" "${BUILD_DIR:-$root/build}/heartloop" run scenes/demo.prm
