@@ -97,8 +97,10 @@ add_library(heartloop_circulation STATIC
   solver/circulation/circulation_simulation.cc
   solver/circulation/circulation_state.cc
   solver/circulation/closed_loop_circulation.cc
+  solver/circulation/limit_cycle.cc
   solver/circulation/state_file.cc
-  solver/circulation/valve.cc)
+  solver/circulation/valve.cc
+  solver/circulation/ventricle_emulator.cc)
 heartloop_setup_dealii_target(heartloop_circulation)
 target_link_libraries(heartloop_circulation heartloop_core heartloop_io)
 
@@ -172,6 +174,7 @@ add_library(heartloop_coupling STATIC
   solver/coupling/deformation_recovery.cc
   solver/coupling/electromechanics.cc
   solver/coupling/point_transfer.cc
+  solver/coupling/reference_configuration.cc
   solver/coupling/volume_constrained_mechanics.cc)
 heartloop_setup_dealii_target(heartloop_coupling)
 target_link_libraries(heartloop_coupling heartloop_mechanics heartloop_ep heartloop_activation
@@ -202,6 +205,8 @@ add_library(heartloop_app STATIC
   app/ep_command.cc
   app/ep_parameters.cc
   app/field_frames.cc
+  app/limit_cycle_run.cc
+  app/study_command.cc
   app/fibers_command.cc
   app/heartloop_parameters.cc
   app/land2015_command.cc

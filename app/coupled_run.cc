@@ -4,12 +4,15 @@
 #include "app/circulation_outputs.h"
 #include "app/exit_codes.h"
 #include "app/field_frames.h"
+#include "app/limit_cycle_run.h"
 #include "app/wall_outputs.h"
+#include "solver/activation/active_force_model.h"
 #include "solver/activation/rdq18_ann.h"
 #include "solver/circulation/state_file.h"
 #include "solver/core/input_error.h"
 #include "solver/core/progress_reporter.h"
 #include "solver/coupling/electromechanics.h"
+#include "solver/coupling/reference_configuration.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
@@ -37,6 +40,7 @@ namespace app
     using solver::coupling::Electromechanics;
     using solver::geometry::CavityVolume;
     using solver::mechanics::NewtonDivergence;
+    namespace id = solver::geometry::boundary_id;
   } // namespace
 
   int
@@ -55,28 +59,109 @@ namespace app
     };
     const solver::coupling::CouplingParameters &coupling = parameters.coupling;
 
-    // 1. Meshes, fibers, the force model's weights: bad input before output.
+    // 1. Meshes, the force model's weights: bad input before output.
     dealii::parallel::distributed::Triangulation<3> mechanics_mesh(comm),
       ep_mesh(comm);
     std::optional<solver::activation::Rdq18Ann> network;
+    const auto &reference = coupling.reference_configuration;
     try
       {
         solver::geometry::BiventricleMesh(parameters.geometry)
           .create(mechanics_mesh);
         if (coupling.ep_refinements > 0)
-          {
-            solver::geometry::BiventricleMesh(parameters.geometry)
-              .create(ep_mesh);
-            ep_mesh.refine_global(coupling.ep_refinements);
-          }
+          solver::geometry::BiventricleMesh(parameters.geometry)
+            .create(ep_mesh);
         network = solver::activation::Rdq18Ann::load(
           parameters.activation.weights_folder);
+        if (reference.recover && mechanics_mesh.n_global_levels() > 1)
+          throw solver::core::InputError(
+            "coupling/reference configuration/recover",
+            "needs geometry/global refinements = 0 (Omega_0 moves the "
+            "vertices of the coarse mesh); refine with coupling/ep "
+            "refinements or a smaller geometry/mesh size");
       }
     catch (const solver::core::InputError &error)
       {
         say("error: " + std::string(scene.locate(error).what()));
         return bad_input;
       }
+    std::optional<solver::ep::Ttp06State> cells;
+    if (parameters.electrophysiology.ionic_model ==
+          solver::ep::MonodomainParameters::IonicModel::ttp06 &&
+        parameters.ep_run.prepacing_beats > 0)
+      cells = prepaced_cell(parameters, comm);
+
+    // 2. The stress-free reference configuration (paper Sec. 2.3); the EP
+    // mesh, nested in it, is refined from Omega_0.
+    nlohmann::ordered_json report;
+    if (reference.recover)
+      {
+        const double calcium = cells
+                                 ? 1e3 * (*cells)[solver::ep::Ttp06State::Ca_i]
+                                 : parameters.activation.initial_calcium;
+        const double resting_permissivity =
+          solver::activation::Rdq18Ann::permissivity(
+            solver::activation::ActiveForceModel::steady_state(*network,
+                                                               calcium,
+                                                               2.2));
+        const double scale = reference.residual_tension * resting_permissivity;
+        const double ratio = reference.residual_contractility_ratio;
+        const auto   tension = [scale, ratio](const double xi_hat) {
+          return scale * (xi_hat + ratio * (1 - xi_hat));
+        };
+        say("recovering the stress-free reference configuration (p~ = " +
+            std::to_string(reference.lv_pressure) + " / " +
+            std::to_string(reference.rv_pressure) +
+            " Pa, T~_a P_0 = " + std::to_string(scale) + " Pa) ...");
+        const double imaged_lv =
+          CavityVolume({id::lv_endocardium},
+                       CavityVolume::lid_from_base(mechanics_mesh,
+                                                   {id::lv_endocardium},
+                                                   id::base))
+            .reference(mechanics_mesh);
+        try
+          {
+            const auto iterations =
+              solver::coupling::ReferenceConfiguration(reference,
+                                                       parameters.mechanics,
+                                                       parameters.fibers,
+                                                       tension)
+                .recover(mechanics_mesh);
+            auto &json                   = report["reference_configuration"];
+            json["resting_permissivity"] = resting_permissivity;
+            json["residual_tension_Pa"]  = scale;
+            for (const auto &it : iterations)
+              {
+                json["mismatch_mm"].push_back(1e3 * it.mismatch);
+                json["newton_iterations"].push_back(it.newton_iterations);
+              }
+            json["imaged_lv_volume_mL"] = 1e6 * imaged_lv;
+            json["reference_lv_volume_mL"] =
+              1e6 *
+              CavityVolume({id::lv_endocardium},
+                           CavityVolume::lid_from_base(mechanics_mesh,
+                                                       {id::lv_endocardium},
+                                                       id::base))
+                .reference(mechanics_mesh);
+            std::ostringstream line;
+            line << "Omega_0 in " << iterations.size()
+                 << " iterations (vertex mismatch "
+                 << 1e3 * iterations.back().mismatch << " mm), LV "
+                 << json["imaged_lv_volume_mL"].get<double>() << " -> "
+                 << json["reference_lv_volume_mL"].get<double>() << " mL";
+            say(line.str());
+          }
+        catch (const std::exception &failure)
+          {
+            say("error: " + std::string(failure.what()));
+            return run_failure;
+          }
+        if (coupling.ep_refinements > 0)
+          solver::coupling::ReferenceConfiguration::move_vertices(
+            ep_mesh, mechanics_mesh.get_vertices());
+      }
+    if (coupling.ep_refinements > 0)
+      ep_mesh.refine_global(coupling.ep_refinements);
     const solver::fibers::FiberField fibers =
       solver::fibers::FiberGenerator(mechanics_mesh, parameters.fibers)
         .generate();
@@ -84,15 +169,9 @@ namespace app
     if (coupling.ep_refinements > 0)
       fine_fibers =
         solver::fibers::FiberGenerator(ep_mesh, parameters.fibers).generate();
-    namespace id = solver::geometry::boundary_id;
     const std::set<dealii::types::boundary_id> lv{id::lv_endocardium};
     const std::set<dealii::types::boundary_id> rv{id::rv_endocardium_free_wall,
                                                   id::rv_endocardium_septum};
-    std::optional<solver::ep::Ttp06State>      cells;
-    if (parameters.electrophysiology.ionic_model ==
-          solver::ep::MonodomainParameters::IonicModel::ttp06 &&
-        parameters.ep_run.prepacing_beats > 0)
-      cells = prepaced_cell(parameters, comm);
     const solver::coupling::ElectromechanicsSetup setup{
       parameters.electrophysiology,
       parameters.mechanics,
@@ -110,51 +189,73 @@ namespace app
                    CavityVolume::lid_or_from_base(
                      parameters.geometry.rv_lid, mechanics_mesh, rv, id::base)),
       cells};
+    // 3. The model at the circulation's state, inflated to its V_LV, V_RV
+    // (Sec. 2.3); again for the restart of the limit-cycle procedure.
     std::unique_ptr<Electromechanics> model;
-    try
+    const auto start_model = [&](const CirculationState &state) -> int {
+      try
+        {
+          model.reset();
+          model = std::make_unique<Electromechanics>(setup, state);
+        }
+      catch (const solver::core::InputError &error)
+        {
+          say("error: " + std::string(scene.locate(error).what()));
+          return bad_input;
+        }
+      const std::array<double, 2> unloaded = model->volumes_mL();
+      try
+        {
+          const auto inflation  = model->inflate_to_end_diastole();
+          unsigned   iterations = 0;
+          for (const auto &step : inflation)
+            iterations += step.newton.iterations;
+          report["inflation"] = {
+            {"steps", inflation.size()},
+            {"newton_iterations", iterations},
+            {"lv_pressure_mmHg", model->pressures_mmHg()[0]},
+            {"rv_pressure_mmHg", model->pressures_mmHg()[1]}};
+        }
+      catch (const NewtonDivergence &failure)
+        {
+          std::ostringstream message;
+          message << "the end-diastolic inflation does not reach V_LV = "
+                  << state[CirculationState::V_LV]
+                  << " mL, V_RV = " << state[CirculationState::V_RV]
+                  << " mL from the unloaded geometry (LV " << unloaded[0]
+                  << " mL, RV " << unloaded[1] << " mL): " << failure.what()
+                  << "; choose volumes this geometry can hold";
+          // Located at the scene line that set V_LV (or --set).
+          say("error: " +
+              std::string(scene
+                            .locate(solver::core::InputError(
+                              "circulation/initial state/V_LV", message.str()))
+                            .what()));
+          return bad_input;
+        }
+      return success;
+    };
+    if (const int code = start_model(initial_state); code != success)
+      return code;
+
+    // 3b. The limit cycle by the 3D-0D-3D procedure (Sec. 3.3).
+    if (coupling.limit_cycle.emulator)
       {
-        model = std::make_unique<Electromechanics>(setup, initial_state);
-      }
-    catch (const solver::core::InputError &error)
-      {
-        say("error: " + std::string(scene.locate(error).what()));
-        return bad_input;
+        LimitCycleApproach approach =
+          approach_limit_cycle(*model, parameters, is_root);
+        report["limit_cycle"] = approach.report;
+        if (!approach.failure.empty())
+          {
+            say("error: " + approach.failure);
+            return run_failure;
+          }
+        const CirculationState restart = approach.restart;
+        say("restarting the 3D-0D model from the emulator's limit cycle");
+        if (const int code = start_model(restart); code != success)
+          return code;
       }
 
-    // 2. End-diastolic inflation to the circulation's V_LV, V_RV (Sec. 2.3).
-    nlohmann::ordered_json      report;
-    const std::array<double, 2> unloaded = model->volumes_mL();
-    try
-      {
-        const auto inflation  = model->inflate_to_end_diastole();
-        unsigned   iterations = 0;
-        for (const auto &step : inflation)
-          iterations += step.newton.iterations;
-        report["inflation"] = {{"steps", inflation.size()},
-                               {"newton_iterations", iterations},
-                               {"lv_pressure_mmHg", model->pressures_mmHg()[0]},
-                               {"rv_pressure_mmHg",
-                                model->pressures_mmHg()[1]}};
-      }
-    catch (const NewtonDivergence &failure)
-      {
-        std::ostringstream message;
-        message << "the end-diastolic inflation does not reach V_LV = "
-                << initial_state[CirculationState::V_LV]
-                << " mL, V_RV = " << initial_state[CirculationState::V_RV]
-                << " mL from the unloaded geometry (LV " << unloaded[0]
-                << " mL, RV " << unloaded[1] << " mL): " << failure.what()
-                << "; choose volumes this geometry can hold";
-        // Located at the scene line that set V_LV (or --set).
-        say("error: " +
-            std::string(scene
-                          .locate(solver::core::InputError(
-                            "circulation/initial state/V_LV", message.str()))
-                          .what()));
-        return bad_input;
-      }
-
-    // 3. Output folder.
+    // 4. Output folder.
     if (is_root)
       {
         fs::create_directories(out / "vtu");
@@ -166,7 +267,7 @@ namespace app
                                       resolved.str());
       }
 
-    // 4. The SIS loop; the trace holds the 0D state with the multipliers,
+    // 5. The SIS loop; the trace holds the 0D state with the multipliers,
     // the wall trace LFS/WT/stress samples at the same times.
     CirculationTrace                   trace;
     WallTrace                          wall;
@@ -257,7 +358,7 @@ namespace app
     if (!failure.empty())
       output(); // the last accepted mechanics state, the EP state reached
 
-    // 5. Records (also after a failure: what exists).
+    // 6. Records (also after a failure: what exists).
     const std::pair<double, double> activation =
       total_activation_time(model->electrophysiology());
     if (is_root)

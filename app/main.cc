@@ -11,6 +11,7 @@
 #include "app/params_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
+#include "app/study_command.h"
 #include "app/version.h"
 
 #include <deal.II/base/mpi.h>
@@ -40,6 +41,7 @@ main(int argc, char **argv)
   app::Land2015Options  land2015_options;
   app::RenderOptions    render_options;
   app::MechanicsOptions mechanics_options;
+  app::StudyOptions     study_options;
   const CLI::App       *run    = app::add_run_command(cli, run_options);
   const CLI::App       *params = app::add_params_command(cli, params_options);
   const CLI::App *compare      = app::add_compare_command(cli, compare_options);
@@ -51,6 +53,7 @@ main(int argc, char **argv)
   const CLI::App *render   = app::add_render_command(cli, render_options);
   const CLI::App *mechanics =
     app::add_mechanics_command(cli, mechanics_options);
+  const CLI::App *study = app::add_study_command(cli, study_options);
 
   // 2. Parse; a bad command line is bad input.
   try
@@ -104,6 +107,11 @@ main(int argc, char **argv)
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
       return app::mechanics(mechanics_options);
+    }
+  if (study->parsed())
+    {
+      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+      return app::study(study_options);
     }
   if (params->parsed())
     return app::print_params(params_options);

@@ -30,6 +30,7 @@ heartloop_unit_test(circulation_tests DEALII ON
           circulation/closed_loop_circulation_test.cc
           circulation/state_file_test.cc
           circulation/ventricle_biomarkers_test.cc
+          circulation/ventricle_emulator_test.cc
   LIBRARIES heartloop_circulation heartloop_analysis)
 
 heartloop_unit_test(core_tests DEALII ON
@@ -124,7 +125,7 @@ add_test(NAME coupling.two_ranks
 set_tests_properties(coupling.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 heartloop_unit_test(electromechanics_tests MPI
-  SOURCES coupling/electromechanics_test.cc
+  SOURCES coupling/electromechanics_test.cc coupling/reference_configuration_test.cc
   LIBRARIES heartloop_app)
 add_test(NAME electromechanics.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:electromechanics_tests>

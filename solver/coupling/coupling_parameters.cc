@@ -60,7 +60,27 @@ namespace solver::coupling
                       "|V3D - V| / V at convergence");
     prm.declare_entry("max iterations", "25", Integer(1, 1000), "");
     prm.leave_subsection();
+    prm.enter_subsection("limit cycle");
+    prm.declare_entry("emulator",
+                      "false",
+                      Bool(),
+                      "the 3D-0D-3D procedure before the reported beats: "
+                      "3D-0D beats, a 0D emulator of each ventricle fitted "
+                      "to them run with the circulation to its limit cycle, "
+                      "the 3D-0D model restarted from that state");
+    prm.declare_entry("beats before emulator",
+                      "3",
+                      Integer(1, 100),
+                      "3D-0D beats the emulators are fitted to (paper: 3)");
+    prm.declare_entry("tolerance",
+                      "1e-3",
+                      Double(0),
+                      "the emulator run stops when EDV and ESV change by "
+                      "less than this from one beat to the next (relative)");
+    prm.declare_entry("max emulator beats", "1000", Integer(1, 100000), "");
     prm.leave_subsection();
+    prm.leave_subsection();
+    ReferenceConfigurationParameters::declare(prm);
   }
 
   void
@@ -80,7 +100,15 @@ namespace solver::coupling
     saddle_point.volume_tolerance    = prm.get_double("volume tolerance");
     saddle_point.max_iterations      = prm.get_integer("max iterations");
     prm.leave_subsection();
+    prm.enter_subsection("limit cycle");
+    limit_cycle.emulator = prm.get_bool("emulator");
+    limit_cycle.beats_before_emulator =
+      prm.get_integer("beats before emulator");
+    limit_cycle.tolerance          = prm.get_double("tolerance");
+    limit_cycle.max_emulator_beats = prm.get_integer("max emulator beats");
     prm.leave_subsection();
+    prm.leave_subsection();
+    reference_configuration.parse(prm);
     if (!(saddle_point.increment_tolerance > 0))
       throw core::InputError("coupling/saddle point/increment tolerance",
                              "must be positive");

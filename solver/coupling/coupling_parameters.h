@@ -1,12 +1,26 @@
 // Scene entries of the coupled 3D-0D model (subsection "coupling").
 #pragma once
 
+#include "solver/coupling/reference_configuration.h"
 #include "solver/coupling/volume_constrained_mechanics.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 namespace solver::coupling
 {
+  /// Subsection "coupling/limit cycle": the 3D-0D-3D procedure (Sec. 3.3).
+  struct LimitCycleParameters
+  {
+    /// Run it before the reported beats; false: start from the scene's
+    /// circulation state.
+    bool     emulator;
+    unsigned beats_before_emulator; ///< 3D-0D beats fitted (paper: 3)
+    /// The 0D run stops when EDV and ESV of both ventricles change by less
+    /// than this from one beat to the next (relative).
+    double   tolerance;
+    unsigned max_emulator_beats;
+  };
+
   /// Parameters of the 3D-0D electromechanics (paper Secs. 3.1-3.3).
   struct CouplingParameters
   {
@@ -32,8 +46,10 @@ namespace solver::coupling
     /// Outputs (VTU, frames) every this long [s].
     double output_interval;
     /// PNG frames with the VTUs.
-    bool                  frames;
-    SaddlePointParameters saddle_point;
+    bool                             frames;
+    SaddlePointParameters            saddle_point;
+    ReferenceConfigurationParameters reference_configuration;
+    LimitCycleParameters             limit_cycle;
 
     /// Declares subsection "coupling" with the defaults above.
     static void

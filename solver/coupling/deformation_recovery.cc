@@ -25,8 +25,8 @@ namespace solver::coupling
     scalar_dofs_.distribute_dofs(scalar_fe_);
     const MPI_Comm          comm  = mechanics.get_communicator();
     const dealii::IndexSet &owned = scalar_dofs_.locally_owned_dofs();
-    dealii::IndexSet        relevant;
-    dealii::DoFTools::extract_locally_relevant_dofs(scalar_dofs_, relevant);
+    dealii::DoFTools::extract_locally_relevant_dofs(scalar_dofs_, relevant_);
+    const dealii::IndexSet &relevant = relevant_;
 
     // The consistent Q1 mass matrix (no constraints: no hanging nodes).
     dealii::DynamicSparsityPattern pattern(relevant);
@@ -90,15 +90,15 @@ namespace solver::coupling
     dealii::DoFTools::extract_locally_relevant_dofs(ep, ep_relevant);
     for (Vector &component : ep_gradient_)
       component.reinit(ep_owned, ep_relevant, ep.get_communicator());
+    jacobi_.initialize(mass_);
   }
 
   void
   DeformationRecovery::update(const Vector &displacement)
   {
-    const MPI_Comm          comm  = mechanics_.get_communicator();
-    const dealii::IndexSet &owned = scalar_dofs_.locally_owned_dofs();
-    dealii::IndexSet        relevant;
-    dealii::DoFTools::extract_locally_relevant_dofs(scalar_dofs_, relevant);
+    const MPI_Comm          comm     = mechanics_.get_communicator();
+    const dealii::IndexSet &owned    = scalar_dofs_.locally_owned_dofs();
+    const dealii::IndexSet &relevant = relevant_;
 
     // Right-hand sides b_ij = \int phi grad_j d_i, cell by cell of the
     // shared triangulation.
@@ -150,8 +150,6 @@ namespace solver::coupling
         ++scalar_cell;
       }
 
-    dealii::TrilinosWrappers::PreconditionJacobi jacobi;
-    jacobi.initialize(mass_);
     Vector solution(owned, comm), ghosted(owned, relevant, comm);
     for (unsigned c = 0; c < 9; ++c)
       {
@@ -161,7 +159,7 @@ namespace solver::coupling
         dealii::SolverControl control(1000, 1e-12 * rhs[c].l2_norm() + 1e-300);
         dealii::SolverCG<Vector> cg(control);
         solution = 0;
-        cg.solve(mass_, solution, rhs[c], jacobi);
+        cg.solve(mass_, solution, rhs[c], jacobi_);
         ghosted = solution;
 
         const std::vector<double> at_nodes = to_ep_nodes_->values(ghosted);

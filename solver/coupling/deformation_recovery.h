@@ -9,6 +9,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -60,7 +61,9 @@ namespace solver::coupling
     const dealii::DoFHandler<3> &ep_;
     dealii::FE_Q<3>              scalar_fe_;
     dealii::DoFHandler<3>        scalar_dofs_; // Q1 on the mechanics mesh
+    dealii::IndexSet             relevant_;
     dealii::TrilinosWrappers::SparseMatrix       mass_;
+    dealii::TrilinosWrappers::PreconditionJacobi jacobi_;
     std::unique_ptr<PointTransfer>               to_ep_nodes_;
     std::vector<dealii::types::global_dof_index> ep_nodes_; // owned, in order
     std::array<Vector, 9>                        ep_gradient_;

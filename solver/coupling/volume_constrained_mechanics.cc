@@ -50,7 +50,10 @@ namespace solver::coupling
     dealii::Timer assembly;
     mechanics_.set_pressures(pressures_[0], pressures_[1]);
     if (!mechanics_.assemble_system(u, true))
-      throw NewtonDivergence("coupling: J <= 0 at a Newton iterate", report);
+      throw NewtonDivergence("coupling: J <= 0 at a Newton iterate of the "
+                             "step from t = " +
+                               std::to_string(mechanics_.time()) + " s",
+                             report);
     std::array<Vector, 2> gradients;
     std::array<double, 2> volume_residual{{0, 0}};
     for (unsigned k = 0; k < 2; ++k)

@@ -990,7 +990,14 @@ namespace solver::mechanics
     reuse_preconditioner_ = true;
 
     increment.reinit(residual_);
-    dealii::SolverControl control(parameters_.newton.max_linear_iterations,
+    // A kept preconditioner gets 2x its fresh count (+10) before it is
+    // renewed: without this cap a stale LU lets GMRES grind to the full
+    // max_linear_iterations before the retry below.
+    const unsigned max_iterations =
+      rebuild ? parameters_.newton.max_linear_iterations
+              : std::min<unsigned>(parameters_.newton.max_linear_iterations,
+                                   2 * fresh_gmres_iterations_ + 10);
+    dealii::SolverControl       control(max_iterations,
                                   parameters_.newton.linear_tolerance *
                                     rhs.l2_norm());
     dealii::SolverGMRES<Vector> gmres(

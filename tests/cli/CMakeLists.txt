@@ -167,6 +167,7 @@ heartloop_cli_test(run_coupled_one_step EXIT 0
        --set "ep run/prepacing beats=0" --set "coupling/frames=false"
        --set "coupling/inflation steps=1" --set "geometry/mesh size=10"
        --set "mechanics/newton/linear solver=amg"
+       --set "coupling/reference configuration/recover=false"
   STDOUT "coupled\n$" PRESENT ${WORK}/coupled/vtu/mechanics_0001.vtu)
 # The README's demo scene for one 5-ms step with every output: frames,
 # wall traces, biomarkers and report.md.
@@ -177,7 +178,28 @@ heartloop_cli_test(run_demo_one_step EXIT 0
 heartloop_cli_test(run_coupled_unreachable_volume EXIT 2 ONE_LINE
   ARGS run scenes/demo.prm --out ${WORK}/coupled_unreachable
        --set "circulation/initial state/V_LV=400" --set "ep run/prepacing beats=0"
+       --set "coupling/reference configuration/recover=false"
   STDERR "--set: entry .circulation/initial state/V_LV.: the end-diastolic inflation does not reach V_LV = 400 mL.*passed 50 mmHg" ABSENT ${WORK}/coupled_unreachable)
+# A Newton that cannot converge (T_a^max = 1 GPa: the first step's resting
+# tension crushes the wall): where and when, what exists written (the last
+# state, traces, the report), exit 1.
+heartloop_cli_test(run_coupled_diverging_newton EXIT 1
+  ARGS run scenes/demo.prm --out ${WORK}/coupled_diverging
+       --set "coupling/duration=0.01" --set "ep run/prepacing beats=0"
+       --set "coupling/reference configuration/recover=false"
+       --set "activation/maximum tension=1e9"
+  STDERR "run failed: coupling: .*t = 0.* s.*outputs so far in"
+  PRESENT ${WORK}/coupled_diverging/coupled_report.json)
+heartloop_cli_test(run_coupled_reference_on_refined_mesh EXIT 2 ONE_LINE
+  ARGS run scenes/demo.prm --out ${WORK}/coupled_refined
+       --set "geometry/global refinements=1"
+  STDERR "entry 'coupling/reference configuration/recover': needs geometry/global refinements = 0"
+  ABSENT ${WORK}/coupled_refined)
+heartloop_cli_test(study_without_its_scenes EXIT 2 ONE_LINE
+  ARGS study cross-fibers --scenes ${WORK}/no_scenes --out ${WORK}/study
+  STDERR "no cross_fibers_i.prm" ABSENT ${WORK}/study)
+heartloop_cli_test(params_of_baseline EXIT 0 ARGS params scenes/cross_fibers_i.prm
+  STDOUT "set n_s += 0.3.*set emulator += true")
 heartloop_cli_test(run_coupled_bad_ep_levels EXIT 2 ONE_LINE
   ARGS run scenes/electromechanics.prm --out ${WORK}/coupled_levels
        --set "coupling/ep refinements=5"

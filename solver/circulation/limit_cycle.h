@@ -1,0 +1,49 @@
+// The circulation run beat by beat to its limit cycle (paper Sec. 3.3):
+// with 0D emulators in place of the 3D ventricles, the middle stage of the
+// 3D-0D-3D procedure.
+#pragma once
+
+#include "solver/circulation/circulation_parameters.h"
+#include "solver/circulation/circulation_state.h"
+#include "solver/circulation/ventricle_model.h"
+
+#include <vector>
+
+namespace solver::circulation
+{
+  /// EDV (largest) and ESV (smallest volume) of each ventricle in one beat
+  /// [mL].
+  struct BeatVolumes
+  {
+    double lv_edv, lv_esv, rv_edv, rv_esv;
+
+    /// max over the four of |b - a| / |a| (a: this beat, b: @p next).
+    double
+    largest_change(const BeatVolumes &next) const;
+  };
+
+  struct LimitCycleRun
+  {
+    std::vector<BeatVolumes> beats;
+    /// The state at the end of the last beat (t = a multiple of T_hb).
+    CirculationState state;
+    bool             converged = false;
+    double           blood_volume_drift; ///< relative, over the run
+  };
+
+  /**
+   * RK4 steps of @p time_step (dividing @p heartbeat_period) from
+   * @p initial at t = 0, beat after beat, until the EDV and ESV of both
+   * ventricles change by less than @p tolerance (relative) from one beat to
+   * the next, or @p max_beats.
+   */
+  LimitCycleRun
+  run_to_limit_cycle(const CirculationParameters &parameters,
+                     double                       heartbeat_period,
+                     const VentricleModel        &left_ventricle,
+                     const VentricleModel        &right_ventricle,
+                     const CirculationState      &initial,
+                     double                       time_step,
+                     double                       tolerance,
+                     unsigned                     max_beats);
+} // namespace solver::circulation

@@ -1,0 +1,200 @@
+// The fixed point of the stress-free reference configuration.
+#include "solver/coupling/reference_configuration.h"
+
+#include "solver/core/input_error.h"
+#include "solver/fibers/fiber_generator.h"
+#include "solver/mechanics/mechanics_solver.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace solver::coupling
+{
+  namespace
+  {
+    using dealii::Point;
+    using Mesh = dealii::parallel::distributed::Triangulation<3>;
+
+    /// d at every vertex of the mesh [m], the same on all ranks (each rank
+    /// fills the vertices of its own cells; the field is continuous).
+    std::vector<dealii::Tensor<1, 3>>
+    vertex_displacements(const mechanics::MechanicsSolver &solver,
+                         const unsigned                    n_vertices)
+    {
+      std::vector<double> sum(4 * n_vertices, 0.0);
+      const auto         &d = solver.displacement();
+      for (const auto &cell : solver.dof_handler().active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned v : cell->vertex_indices())
+            {
+              const unsigned i = cell->vertex_index(v);
+              for (unsigned c = 0; c < 3; ++c)
+                sum[4 * i + c] += d[cell->vertex_dof_index(v, c)];
+              sum[4 * i + 3] += 1;
+            }
+      dealii::Utilities::MPI::sum(
+        sum, solver.dof_handler().get_triangulation().get_communicator(), sum);
+      std::vector<dealii::Tensor<1, 3>> result(n_vertices);
+      for (unsigned i = 0; i < n_vertices; ++i)
+        if (sum[4 * i + 3] > 0)
+          for (unsigned c = 0; c < 3; ++c)
+            result[i][c] = sum[4 * i + c] / sum[4 * i + 3];
+      return result;
+    }
+  } // namespace
+
+  void
+  ReferenceConfigurationParameters::declare(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Bool;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    prm.enter_subsection("coupling");
+    prm.enter_subsection("reference configuration");
+    prm.declare_entry("recover",
+                      "true",
+                      Bool(),
+                      "find the stress-free Omega_0 of the (imaged) mesh "
+                      "loaded with the residual pressures and tension "
+                      "(paper Sec. 2.3); false: the mesh is stress free");
+    prm.declare_entry("residual LV pressure",
+                      "600",
+                      Double(0),
+                      "p~_LV of the imaged state [Pa] (paper: 600)");
+    prm.declare_entry("residual RV pressure",
+                      "400",
+                      Double(0),
+                      "p~_RV of the imaged state [Pa] (paper: 400)");
+    prm.declare_entry("residual active tension",
+                      "350e3",
+                      Double(0),
+                      "T~_a [Pa] (paper: 350e3): the residual state's "
+                      "T_a = T~_a P_0 [xi_hat + C_r (1 - xi_hat)], P_0 the "
+                      "resting permissivity of the force model");
+    prm.declare_entry("residual contractility ratio",
+                      "1",
+                      Double(0),
+                      "C_r [-] (paper: 1)");
+    prm.declare_entry("tolerance",
+                      "0.01",
+                      Double(0),
+                      "stop when the inflated Omega_0 matches every imaged "
+                      "vertex to this distance [mm]");
+    prm.declare_entry("max iterations", "20", Integer(1, 1000), "");
+    prm.declare_entry("load steps",
+                      "2",
+                      Integer(1, 100),
+                      "pressure steps of each inflation to p~");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  void
+  ReferenceConfigurationParameters::parse(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("coupling");
+    prm.enter_subsection("reference configuration");
+    recover                      = prm.get_bool("recover");
+    lv_pressure                  = prm.get_double("residual LV pressure");
+    rv_pressure                  = prm.get_double("residual RV pressure");
+    residual_tension             = prm.get_double("residual active tension");
+    residual_contractility_ratio = prm.get_double("residual contractility "
+                                                  "ratio");
+    tolerance                    = 1e-3 * prm.get_double("tolerance");
+    max_iterations               = prm.get_integer("max iterations");
+    load_steps                   = prm.get_integer("load steps");
+    prm.leave_subsection();
+    prm.leave_subsection();
+    if (!(tolerance > 0))
+      throw core::InputError("coupling/reference configuration/tolerance",
+                             "must be positive");
+  }
+
+  ReferenceConfiguration::ReferenceConfiguration(
+    const ReferenceConfigurationParameters &parameters,
+    const mechanics::MechanicsParameters   &mechanics,
+    const fibers::FiberParameters          &fibers,
+    std::function<double(double)>           residual_tension)
+      : parameters_(parameters)
+      , mechanics_(mechanics)
+      , fibers_(fibers)
+      , residual_tension_(std::move(residual_tension))
+  {
+    mechanics_.quasi_static = true;
+  }
+
+  std::vector<ReferenceIteration>
+  ReferenceConfiguration::recover(Mesh &mesh) const
+  {
+    if (mesh.n_global_levels() != 1)
+      throw std::logic_error("ReferenceConfiguration: the mesh must not be "
+                             "refined (its vertices are the geometry)");
+    const std::vector<Point<3>>     imaged = mesh.get_vertices();
+    std::vector<Point<3>>           current(imaged);
+    std::vector<ReferenceIteration> iterations;
+    try
+      {
+        for (unsigned k = 0; k < parameters_.max_iterations; ++k)
+          {
+            // The static problem (7) on the mesh x_k with its own fibers.
+            const fibers::FiberField fibers =
+              fibers::FiberGenerator(mesh, fibers_).generate();
+            mechanics::MechanicsSolver solver(
+              mechanics_, mesh, mechanics::MechanicsBoundaries::biventricle());
+            solver.set_material_frames(fibers);
+            for (unsigned q = 0; q < solver.n_quadrature_points(); ++q)
+              solver.active_tension()[q] =
+                residual_tension_(solver.quadrature_xi_hat()[q]);
+            unsigned newton = 0;
+            for (const auto &step :
+                 solver.ramp_pressures(parameters_.lv_pressure,
+                                       parameters_.rv_pressure,
+                                       parameters_.load_steps))
+              newton += step.iterations;
+
+            // r_k = x_k + d_k - X; x_{k+1} = x_k - r_k.
+            const auto d        = vertex_displacements(solver, imaged.size());
+            double     mismatch = 0;
+            std::vector<Point<3>> next(current);
+            for (std::size_t i = 0; i < imaged.size(); ++i)
+              {
+                const dealii::Tensor<1, 3> r = current[i] + d[i] - imaged[i];
+                mismatch                     = std::max(mismatch, r.norm());
+                next[i]                      = current[i] - r;
+              }
+            iterations.push_back({mismatch, newton});
+            if (mismatch <= parameters_.tolerance)
+              return iterations;
+            current = next;
+            move_vertices(mesh, current);
+          }
+      }
+    catch (...)
+      {
+        move_vertices(mesh, imaged);
+        throw;
+      }
+    move_vertices(mesh, imaged);
+    std::ostringstream message;
+    message << "the stress-free reference configuration did not converge in "
+            << parameters_.max_iterations << " iterations (vertex mismatch "
+            << 1e3 * iterations.back().mismatch << " mm, tolerance "
+            << 1e3 * parameters_.tolerance << " mm)";
+    throw std::runtime_error(message.str());
+  }
+
+  void
+  ReferenceConfiguration::move_vertices(Mesh                        &mesh,
+                                        const std::vector<Point<3>> &positions)
+  {
+    if (positions.size() != mesh.n_vertices())
+      throw std::logic_error("ReferenceConfiguration::move_vertices: the "
+                             "mesh has another vertex numbering");
+    // Every rank holds all coarse cells (artificial ones included).
+    for (const auto &cell : mesh.cell_iterators_on_level(0))
+      for (const unsigned v : cell->vertex_indices())
+        cell->vertex(v) = positions[cell->vertex_index(v)];
+  }
+} // namespace solver::coupling
