@@ -1131,6 +1131,10 @@ namespace solver::mechanics
         current = candidate;
         r       = accepted_norm;
         report.residual_norms.push_back(r);
+        // The norms are collectives: every rank computes them (a norm on
+        // the printing rank alone desynchronized the ranks' MPI calls).
+        const double step_norm    = alpha * increment.l2_norm();
+        const double current_norm = current.l2_norm();
         if (verbose && dealii::Utilities::MPI::this_mpi_process(comm) == 0)
           std::fprintf(stderr,
                        "  newton %u: |R| %.3e (|R|/|R0| %.1e), step %.3g, "
@@ -1139,14 +1143,13 @@ namespace solver::mechanics
                        r,
                        r / r0,
                        alpha,
-                       alpha * increment.l2_norm(),
-                       current.l2_norm(),
+                       step_norm,
+                       current_norm,
                        n_linear);
 
-        const double step_norm = alpha * increment.l2_norm();
         if (r <= newton.absolute_tolerance ||
             r <= newton.residual_tolerance * r0 ||
-            step_norm <= newton.increment_tolerance * current.l2_norm())
+            step_norm <= newton.increment_tolerance * current_norm)
           {
             report.converged = true;
             break;

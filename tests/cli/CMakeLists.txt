@@ -255,3 +255,18 @@ add_test(NAME cli.ep_two_ranks
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.ep_two_ranks PROPERTIES LABELS "cli;mpi" TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# The Newton log on two ranks: its norms are collectives that every rank
+# must call (computed on the printing rank alone they desynchronized the
+# ranks: the Land r = 3 run hung). The beam's tip as on one rank.
+add_test(NAME cli.newton_log_two_ranks
+         COMMAND ${CMAKE_COMMAND} -DEXIT=0 "-DSTDERR=newton 1:"
+                 -DPRESENT=${WORK}/land_np2/land2015.md
+                 "-DPRESENT_MATCHES=[|] 0 [|] 1 [|] 2000 [|] 132 [|] 9.860 [|] 1.960 [|]"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake
+                 -- ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:heartloop> land2015
+                 --problems 1 --refinements 0 --degrees 1 --bulk-moduli 2e6
+                 --report ${WORK}/land_np2/land2015.md --out ${WORK}/land_np2/vtu
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.newton_log_two_ranks PROPERTIES LABELS "cli;mpi" TIMEOUT 120
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;HEARTLOOP_NEWTON_LOG=1")

@@ -1,6 +1,7 @@
 # Runs a command and checks its exit code, its output and the files it left.
 #   cmake -DEXIT=<code> [-DSTDOUT=<regex>] [-DSTDERR=<regex>]
 #         [-DONE_LINE_STDERR=ON] [-DABSENT=<path>] [-DPRESENT=<path>]
+#         [-DPRESENT_MATCHES=<regex>]   (the PRESENT file's content)
 #         -P expect.cmake -- <command> <arguments...>
 set(command "")
 set(after_separator OFF)
@@ -41,4 +42,10 @@ if(ABSENT AND EXISTS "${ABSENT}")
 endif()
 if(PRESENT AND NOT EXISTS "${PRESENT}")
   message(FATAL_ERROR "${PRESENT} is missing")
+endif()
+if(PRESENT AND DEFINED PRESENT_MATCHES)
+  file(READ "${PRESENT}" content)
+  if(NOT content MATCHES "${PRESENT_MATCHES}")
+    message(FATAL_ERROR "${PRESENT} does not match: ${PRESENT_MATCHES}")
+  endif()
 endif()
