@@ -387,7 +387,8 @@ namespace app
             const double value = row.count(c) ? row.at(c) : std::nan("");
             const double paper =
               cases[k].paper.count(c) ? cases[k].paper.at(c) : none;
-            md << ' ' << cell(value) << " / " << cell(paper) << " |";
+            md << ' ' << cell(value) << " / "
+               << cell(paper, paper == std::round(paper) ? 0 : 2) << " |";
             entry["measured"][c] =
               std::isnan(value) ? nlohmann::json() : nlohmann::json(value);
             entry["paper"][c] =

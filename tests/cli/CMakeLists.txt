@@ -5,9 +5,9 @@ set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 function(heartloop_cli_test name)
-  cmake_parse_arguments(ARG "ONE_LINE" "EXIT;STDOUT;STDERR;ABSENT;PRESENT" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_LINE" "EXIT;STDOUT;STDERR;ABSENT;PRESENT;PRESENT_MATCHES" "ARGS" ${ARGN})
   set(defines -DEXIT=${ARG_EXIT})
-  foreach(key STDOUT STDERR ABSENT PRESENT)
+  foreach(key STDOUT STDERR ABSENT PRESENT PRESENT_MATCHES)
     if(DEFINED ARG_${key})
       list(APPEND defines "-D${key}=${ARG_${key}}")
     endif()
@@ -24,7 +24,7 @@ endfunction()
 
 heartloop_cli_test(version EXIT 0 ARGS --version STDOUT "^heartloop [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 heartloop_cli_test(help EXIT 0 ARGS --help STDOUT "Exit codes: 0 success, 1 run failure, 2 bad input")
-foreach(command run params compare mesh fibers render ep niederer mechanics)
+foreach(command run params compare mesh fibers render ep niederer mechanics land2015 study)
   heartloop_cli_test(help_${command} EXIT 0 ARGS ${command} --help STDOUT "Usage:.*${command}")
 endforeach()
 heartloop_cli_test(no_command EXIT 2 ARGS STDERR "heartloop: error:")
@@ -198,6 +198,15 @@ heartloop_cli_test(run_coupled_reference_on_refined_mesh EXIT 2 ONE_LINE
 heartloop_cli_test(study_without_its_scenes EXIT 2 ONE_LINE
   ARGS study cross-fibers --scenes ${WORK}/no_scenes --out ${WORK}/study
   STDERR "no cross_fibers_i.prm" ABSENT ${WORK}/study)
+# The fiber-methods study end to end, each case cut to one 5-ms step: three
+# runs, the Table 4 layout with the paper's values, the overlaid PV loops.
+heartloop_cli_test(study_fiber_methods_one_step EXIT 0
+  ARGS study fiber-methods --out ${WORK}/study_fibers
+       --set "coupling/duration=0.005" --set "ep run/prepacing beats=0"
+       --set "coupling/reference configuration/recover=false"
+  STDOUT "study_fibers\n$"
+  PRESENT ${WORK}/study_fibers/study.md
+  PRESENT_MATCHES "EDV_LV .mL.*[|] D-RBM [|] - / 137 [|].*[|] B-RBM [|].*[|] R-RBM [|].*pv_loops_lv.png")
 heartloop_cli_test(params_of_baseline EXIT 0 ARGS params scenes/cross_fibers_i.prm
   STDOUT "set n_s += 0.3.*set emulator += true")
 heartloop_cli_test(run_coupled_bad_ep_levels EXIT 2 ONE_LINE
