@@ -192,6 +192,8 @@ namespace app
     // 3. The model at the circulation's state, inflated to its V_LV, V_RV
     // (Sec. 2.3); again for the restart of the limit-cycle procedure.
     std::unique_ptr<Electromechanics> model;
+    // The inflation's (V [mL], p [mmHg]) per step: a simulated EDPVR.
+    std::array<std::vector<solver::circulation::PressureVolumeSample>, 2> edpvr;
     const auto start_model = [&](const CirculationState &state) -> int {
       try
         {
@@ -209,7 +211,13 @@ namespace app
           const auto inflation  = model->inflate_to_end_diastole();
           unsigned   iterations = 0;
           for (const auto &step : inflation)
-            iterations += step.newton.iterations;
+            {
+              iterations += step.newton.iterations;
+              for (unsigned k = 0; k < 2; ++k)
+                edpvr[k].push_back({0,
+                                    1e6 * step.volumes[k],
+                                    step.pressures[k] / 133.322387415});
+            }
           report["inflation"] = {
             {"steps", inflation.size()},
             {"newton_iterations", iterations},
@@ -242,11 +250,20 @@ namespace app
     if (coupling.limit_cycle.emulator)
       {
         LimitCycleApproach approach =
-          approach_limit_cycle(*model, parameters, is_root);
+          approach_limit_cycle(*model, parameters, edpvr, is_root);
         report["limit_cycle"] = approach.report;
         if (!approach.failure.empty())
           {
-            say("error: " + approach.failure);
+            // What exists: the procedure's report.
+            if (is_root)
+              {
+                fs::create_directories(out);
+                report["failure"] = approach.failure;
+                solver::io::AtomicFile::write(out / "coupled_report.json",
+                                              report.dump(2) + "\n");
+              }
+            say("run failed: " + approach.failure +
+                "; coupled_report.json in " + out.string());
             return run_failure;
           }
         const CirculationState restart = approach.restart;

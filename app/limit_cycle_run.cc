@@ -69,9 +69,11 @@ namespace app
   } // namespace
 
   LimitCycleApproach
-  approach_limit_cycle(solver::coupling::Electromechanics &model,
-                       const HeartloopParameters          &parameters,
-                       const bool                          is_root)
+  approach_limit_cycle(
+    solver::coupling::Electromechanics                     &model,
+    const HeartloopParameters                              &parameters,
+    const std::array<std::vector<PressureVolumeSample>, 2> &inflation,
+    const bool                                              is_root)
   {
     const auto    &limit      = parameters.coupling.limit_cycle;
     const double   period     = parameters.time.heartbeat_period;
@@ -120,6 +122,16 @@ namespace app
     if (is_root)
       progress.finish();
     result.report["3d_beats"] = beats_json(lv, rv, n_per_beat);
+    // The samples the emulators are fitted to (for a later look).
+    auto &samples = result.report["3d_samples"];
+    for (std::size_t i = 0; i < lv.size(); ++i)
+      {
+        samples["t_s"].push_back(lv[i].time);
+        samples["V_LV_mL"].push_back(lv[i].volume);
+        samples["p_LV_mmHg"].push_back(lv[i].pressure);
+        samples["V_RV_mL"].push_back(rv[i].volume);
+        samples["p_RV_mmHg"].push_back(rv[i].pressure);
+      }
 
     // 2. The emulators, from the last beats (t = 0 at a beat's start).
     const double t0 = lv.front().time;
@@ -128,21 +140,25 @@ namespace app
         point.time -= t0;
     try
       {
+        VentricleEmulator::Options lv_options, rv_options;
+        lv_options.inflation = inflation[0];
+        rv_options.inflation = inflation[1];
         const VentricleEmulator lv_emulator =
-          VentricleEmulator::fit(lv, period, {});
+          VentricleEmulator::fit(lv, period, lv_options);
         const VentricleEmulator rv_emulator =
-          VentricleEmulator::fit(rv, period, {});
+          VentricleEmulator::fit(rv, period, rv_options);
         result.report["emulator"] = {{"LV", to_json(lv_emulator)},
                                      {"RV", to_json(rv_emulator)}};
 
-        // 3. The circulation with the emulators, beat by beat.
+        // 3. The circulation with the emulators, beat by beat, at the 0D
+        // model's own step (time/time step), finer than the 3D-0D one.
         const auto run =
           solver::circulation::run_to_limit_cycle(parameters.circulation,
                                                   period,
                                                   lv_emulator,
                                                   rv_emulator,
                                                   model.circulation_state(),
-                                                  dt,
+                                                  parameters.time.time_step,
                                                   limit.tolerance,
                                                   limit.max_emulator_beats);
         nlohmann::ordered_json beats = nlohmann::ordered_json::array();
@@ -164,6 +180,11 @@ namespace app
         result.report["emulator_converged"]   = run.converged;
         result.report["emulator_blood_drift"] = run.blood_volume_drift;
         result.restart                        = run.state;
+        if (run.diverged)
+          result.failure = "limit cycle: the circulation with the emulators "
+                           "diverged in beat " +
+                           std::to_string(run.beats.size() + 1) +
+                           " (see limit_cycle in coupled_report.json)";
         if (is_root)
           std::cerr << "heartloop: limit cycle: the emulators "
                     << (run.converged ? "converged" : "did not converge")

@@ -6,11 +6,14 @@
 
 #include "app/heartloop_parameters.h"
 #include "solver/circulation/circulation_state.h"
+#include "solver/circulation/ventricle_emulator.h"
 #include "solver/coupling/electromechanics.h"
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <string>
+#include <vector>
 
 namespace app
 {
@@ -28,8 +31,14 @@ namespace app
 
   /// Advances @p model by coupling/limit cycle/beats before emulator beats,
   /// then fits and runs the emulators (progress on stderr of the root rank).
+  /// @p inflation: the (V, p) of the end-diastolic inflation's steps, LV
+  /// and RV, a simulated passive EDPVR the EDPV fit uses besides the last
+  /// eighth of every beat (models.md 5.1, "optionally a simulated EDPVR").
   LimitCycleApproach
-  approach_limit_cycle(solver::coupling::Electromechanics &model,
-                       const HeartloopParameters          &parameters,
-                       bool                                is_root);
+  approach_limit_cycle(
+    solver::coupling::Electromechanics &model,
+    const HeartloopParameters          &parameters,
+    const std::array<std::vector<solver::circulation::PressureVolumeSample>, 2>
+        &inflation,
+    bool is_root);
 } // namespace app

@@ -42,18 +42,29 @@ namespace solver::circulation
     for (unsigned beat = 0; beat < max_beats; ++beat)
       {
         using S = CirculationState;
-        BeatVolumes volumes{run.state[S::V_LV],
+        BeatVolumes            volumes{run.state[S::V_LV],
                             run.state[S::V_LV],
                             run.state[S::V_RV],
                             run.state[S::V_RV]};
+        const CirculationState start = run.state;
         for (unsigned n = 0; n < n_steps; ++n)
           {
             circulation.advance((beat * n_steps + n) * dt, dt, run.state);
+            if (!std::all_of(run.state.values.begin(),
+                             run.state.values.end(),
+                             [](double v) { return std::isfinite(v); }))
+              {
+                run.state    = start;
+                run.diverged = true;
+                break;
+              }
             volumes.lv_edv = std::max(volumes.lv_edv, run.state[S::V_LV]);
             volumes.lv_esv = std::min(volumes.lv_esv, run.state[S::V_LV]);
             volumes.rv_edv = std::max(volumes.rv_edv, run.state[S::V_RV]);
             volumes.rv_esv = std::min(volumes.rv_esv, run.state[S::V_RV]);
           }
+        if (run.diverged)
+          break;
         run.beats.push_back(volumes);
         if (run.beats.size() > 1 &&
             run.beats[run.beats.size() - 2].largest_change(volumes) < tolerance)

@@ -28,6 +28,7 @@ namespace solver::circulation
     /// The state at the end of the last beat (t = a multiple of T_hb).
     CirculationState state;
     bool             converged = false;
+    bool             diverged  = false;  ///< a non-finite state: stopped
     double           blood_volume_drift; ///< relative, over the run
   };
 
@@ -35,7 +36,8 @@ namespace solver::circulation
    * RK4 steps of @p time_step (dividing @p heartbeat_period) from
    * @p initial at t = 0, beat after beat, until the EDV and ESV of both
    * ventricles change by less than @p tolerance (relative) from one beat to
-   * the next, or @p max_beats.
+   * the next, or @p max_beats, or a non-finite state (diverged; the state
+   * is then the last finite one).
    */
   LimitCycleRun
   run_to_limit_cycle(const CirculationParameters &parameters,

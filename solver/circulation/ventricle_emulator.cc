@@ -96,6 +96,10 @@ namespace solver::circulation
       throw std::invalid_argument(
         "VentricleEmulator::fit: fewer than two distinct end-diastolic "
         "pressures");
+    if (!(slope > 0))
+      throw std::invalid_argument(
+        "VentricleEmulator::fit: the end-diastolic points do not determine "
+        "the EDPV (V_30 <= V_0: the volumes do not grow with the pressure)");
     const double v30 = v0 + slope; // x = 1 at p = A_n
 
     // 2. ESPV: per beat and E_base, the sample maximizing p / E_base - V.

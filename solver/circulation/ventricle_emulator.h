@@ -62,7 +62,8 @@ namespace solver::circulation
      * Fits the emulator to @p samples of one or more whole beats, t = 0 at
      * the start of the first (any offset a multiple of T_hb).
      * @throws std::invalid_argument if fewer than two distinct end-diastolic
-     *   points or fewer than one beat are given.
+     *   points or fewer than one beat are given, or if the volumes of the
+     *   end-diastolic points do not grow with their pressures.
      */
     static VentricleEmulator
     fit(const std::vector<PressureVolumeSample> &samples,

@@ -131,6 +131,43 @@ TEST(VentricleEmulator, FitNeedsAWholeBeatAndDiastolicPressures)
   EXPECT_THROW(VentricleEmulator::fit(flat, period, {}), std::invalid_argument);
 }
 
+TEST(VentricleEmulator, SimulatedInflationDeterminesTheEdpvInDiastasis)
+{
+  // One beat whose last eighth is diastasis: volume and pressure constant
+  // up to noise, so the beat alone cannot determine V_0 and V_30.
+  std::vector<PressureVolumeSample> beat;
+  for (unsigned k = 0; k <= 160; ++k)
+    {
+      const double t      = k * 0.005;
+      const double wobble = 1e-6 * std::sin(37.0 * k);
+      const double v =
+        t < 0.4 ? 80 - 100 * t * t : 80 - 16 + 16 * (t - 0.4) / 0.3;
+      const double p = t < 0.4 ? 8 + 200 * std::sin(M_PI * t / 0.4) : 8;
+      beat.push_back({t, std::min(v, 80.0) + wobble, p - wobble});
+    }
+  EXPECT_THROW(VentricleEmulator::fit(beat, period, {}), std::invalid_argument);
+
+  // Points on a known Klotz curve (V_0 = 60, V_30 = 110 mL), as the 3D
+  // end-diastolic inflation gives them: with them the fit is determined.
+  const double               v0 = 60, v30 = 110;
+  VentricleEmulator::Options options;
+  for (const double v : {65.0, 70.0, 75.0, 80.0})
+    options.inflation.push_back(
+      {0,
+       v,
+       VentricleEmulator::klotz_an *
+         std::pow((v - v0) / (v30 - v0), VentricleEmulator::klotz_bn)});
+  // The beat's diastolic points sit at 80 mL, 8 mmHg; put them on the curve.
+  const double p80 = options.inflation.back().pressure;
+  for (auto &s : beat)
+    if (s.time >= 0.7 - 1e-12)
+      s = {s.time, 80, p80};
+  const VentricleEmulator fitted =
+    VentricleEmulator::fit(beat, period, options);
+  EXPECT_NEAR(fitted.v0(), v0, 1e-6);
+  EXPECT_NEAR(fitted.v30(), v30, 1e-6);
+}
+
 TEST(LimitCycle, ZeroDimensionalModelReachesItsLimitCycle)
 {
   const auto               parameters = default_parameters();
