@@ -121,6 +121,7 @@ namespace app
             .reference(mechanics_mesh);
         try
           {
+            const auto started = std::chrono::steady_clock::now();
             const auto iterations =
               solver::coupling::ReferenceConfiguration(reference,
                                                        parameters.mechanics,
@@ -130,6 +131,9 @@ namespace app
             auto &json                   = report["reference_configuration"];
             json["resting_permissivity"] = resting_permissivity;
             json["residual_tension_Pa"]  = scale;
+            json["wall_s"]               = std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - started)
+                               .count();
             for (const auto &it : iterations)
               {
                 json["mismatch_mm"].push_back(1e3 * it.mismatch);
