@@ -129,21 +129,22 @@ namespace solver::circulation
           es_volume.push_back(samples[chosen].volume);
           es_pressure.push_back(samples[chosen].pressure);
         }
-    double intercept = 0, e_es = 0, v0_es = 0;
+    // A slope outside (0, 10] mmHg/mL, or a V_0^ES above the end-systolic
+    // volumes, is not an ESPV (clustered points of one or two beats).
+    double     intercept = 0, e_es = 0, v0_es = 0;
+    const auto v_min = *std::min_element(es_volume.begin(), es_volume.end());
     if (fit_line(es_volume, es_pressure, intercept, e_es) && e_es > 0 &&
-        e_es < 10)
+        e_es <= 10 && -intercept / e_es < v_min)
       v0_es = -intercept / e_es;
     else
       {
-        // Through (V_0, 0): p = E_ES (V - V_0).
-        double num = 0, den = 0;
-        for (std::size_t i = 0; i < es_volume.size(); ++i)
-          {
-            num += es_pressure[i] * (es_volume[i] - v0);
-            den += (es_volume[i] - v0) * (es_volume[i] - v0);
-          }
-        v0_es = v0;
-        e_es  = den > 0 ? num / den : 0;
+        // Through the origin, the slope the largest p / V of all samples:
+        // ESPV >= p everywhere (phi <= 1).
+        v0_es = 0;
+        e_es  = 0;
+        for (const auto &s : samples)
+          if (s.volume > 0)
+            e_es = std::max(e_es, s.pressure / s.volume);
       }
 
     // 3. phi(t) on the last beat.

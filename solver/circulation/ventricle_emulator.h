@@ -30,8 +30,11 @@ namespace solver::circulation
    * linear; a residual in volume, not in pressure); the end-systolic points
    * are, per beat and per E_base in linspace(2, 3, 10) mmHg/mL, the sample
    * that maximizes p / E_base - V, and the line through them is a least
-   * squares fit (if E_ES falls outside [0, 10] mmHg/mL, V_0^ES = V_0 and
-   * only the slope is fitted); phi(t) = (p - EDPV(V)) / (ESPV(V) -
+   * squares fit; if E_ES falls outside (0, 10] mmHg/mL or V_0^ES above
+   * the end-systolic volumes, V_0^ES = 0 and E_ES = max p / V over the
+   * samples (the source's fallback fixes V_0^ES = V_0 of the EDPV; the 3D
+   * ventricle ejects below its unloaded volume, which makes that slope
+   * negative); phi(t) = (p - EDPV(V)) / (ESPV(V) -
    * EDPV(V)) on the last beat, clamped to [0, 1].
    */
   class VentricleEmulator : public VentricleModel

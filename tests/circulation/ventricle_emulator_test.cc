@@ -168,6 +168,27 @@ TEST(VentricleEmulator, SimulatedInflationDeterminesTheEdpvInDiastasis)
   EXPECT_NEAR(fitted.v30(), v30, 1e-6);
 }
 
+TEST(VentricleEmulator, ClusteredEndSystolicPointsFallBackThroughTheOrigin)
+{
+  // An isovolumic twitch at 80 mL: every end-systolic point is the same, no
+  // line through them; diastolic filling from 70 to 80 mL in the last third.
+  std::vector<PressureVolumeSample> beat;
+  for (unsigned k = 0; k <= 160; ++k)
+    {
+      const double t = k * 0.005;
+      const double v = t < 0.5 ? 80 : 70 + 10 * (t - 0.5) / 0.3;
+      const double p = t < 0.4 ? 5 + 100 * std::sin(M_PI * t / 0.4)
+                               : VentricleEmulator::klotz_an *
+                                   std::pow((v - 50) / (100 - 50), 2.79);
+      beat.push_back({t, v, p});
+    }
+  const VentricleEmulator fitted = VentricleEmulator::fit(beat, period, {});
+  EXPECT_EQ(fitted.end_systolic_v0(), 0);
+  EXPECT_NEAR(fitted.end_systolic_elastance(), 105.0 / 80, 1e-3);
+  for (const auto &s : beat)
+    EXPECT_GE(fitted.end_systolic_pressure(s.volume), s.pressure - 1e-9);
+}
+
 TEST(LimitCycle, ZeroDimensionalModelReachesItsLimitCycle)
 {
   const auto               parameters = default_parameters();
