@@ -38,8 +38,11 @@ namespace solver::coupling
       mechanics::MechanicsBoundaries::biventricle());
     mechanics_->set_material_frames(setup.mechanics_fibers);
 
-    ep_ = std::make_unique<ep::MonodomainSolver>(setup.electrophysiology,
-                                                 setup.ep_fibers);
+    // Every heartbeat is paced (the stimuli repeat with T_hb).
+    ep::MonodomainParameters ep_parameters = setup.electrophysiology;
+    ep_parameters.pacing_period            = 1e3 * setup.heartbeat_period;
+    ep_ =
+      std::make_unique<ep::MonodomainSolver>(ep_parameters, setup.ep_fibers);
     if (setup.cell_state)
       ep_->set_cell_state(*setup.cell_state);
 

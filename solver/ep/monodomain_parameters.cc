@@ -3,6 +3,8 @@
 // chi = 1 uF/cm^2 and C_m = 1400 1/cm, a transposition).
 #include "solver/ep/monodomain_parameters.h"
 
+#include <cmath>
+
 #include "solver/core/input_error.h"
 
 #include <deal.II/base/utilities.h>
@@ -216,9 +218,14 @@ namespace solver::ep
   }
 
   bool
-  Stimulus::is_active(const double t) const
+  Stimulus::is_active(const double t, const double period) const
   {
-    return t > onset + time_round_off && t <= onset + duration + time_round_off;
+    double since = t - onset; // [ms]
+    if (since <= time_round_off)
+      return false;
+    if (period > 0) // the time since the last onset t_0 + k T
+      since -= period * std::floor((since - time_round_off) / period);
+    return since > time_round_off && since <= duration + time_round_off;
   }
 
   void

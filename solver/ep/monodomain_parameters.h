@@ -51,9 +51,10 @@ namespace solver::ep
     contains(const dealii::Point<3> &point) const;
 
     /// Whether the current is on at time @p t [ms]: \f$t_0<t\le t_0+\Delta
-    /// t_{app}\f$ up to round-off of the time steps.
+    /// t_{app}\f$ up to round-off of the time steps; with @p period > 0
+    /// [ms] again in every later period (t_0 + k T, k = 1, 2, ...).
     bool
-    is_active(double t) const;
+    is_active(double t, double period = 0) const;
   };
 
   /**
@@ -105,6 +106,10 @@ namespace solver::ep
     Protocol              protocol;
     FiveSiteProtocol      five_site;
     std::vector<Stimulus> stimuli; ///< the enabled ones (protocol = spheres)
+    /// The stimuli repeat with this period [ms]; 0: once. Not a scene entry:
+    /// the coupled model sets it to time/heartbeat period, so that every
+    /// heartbeat is paced.
+    double pacing_period = 0;
 
     static void
     declare(dealii::ParameterHandler &prm);

@@ -549,7 +549,7 @@ namespace solver::ep
       applied_current_factor /
       (parameters_.surface_to_volume * parameters_.membrane_capacitance);
     for (unsigned s = 0; s < stimuli_.size(); ++s)
-      if (stimuli_[s].is_active(next_time))
+      if (stimuli_[s].is_active(next_time, parameters_.pacing_period))
         for (const unsigned i : stimulus_nodes_[s])
           load[i] += stimuli_[s].amplitude * to_per_capacitance;
     if (!matrices_assembled_)

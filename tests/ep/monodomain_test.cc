@@ -480,3 +480,19 @@ TEST(FiveSiteProtocol, PlacedOnTheEndocardiaWithThePaperOnsets)
   for (unsigned s = 3; s < 5; ++s)
     EXPECT_EQ(earliest[s], 1e9) << "RV site " << s;
 }
+
+// The stimuli of a multi-beat run: on in (t_0, t_0 + duration] of every
+// period with a pacing period, once without; never before t_0.
+TEST(Stimulus, RepeatsWithThePacingPeriod)
+{
+  Stimulus stimulus{};
+  stimulus.onset      = 2;
+  stimulus.duration   = 3;
+  const double period = 800;
+  for (const double t : {2.0, 1.0, -797.0, 5.5, 801.9, 802.0, 1605.1})
+    EXPECT_FALSE(stimulus.is_active(t, period)) << "t = " << t;
+  for (const double t : {2.1, 5.0, 802.1, 805.0, 1602.5, 8002.1})
+    EXPECT_TRUE(stimulus.is_active(t, period)) << "t = " << t;
+  EXPECT_TRUE(stimulus.is_active(3.0));
+  EXPECT_FALSE(stimulus.is_active(803.0));
+}
