@@ -2,6 +2,8 @@
 // paper's Appendix C.
 #include "solver/coupling/volume_constrained_mechanics.h"
 
+#include "solver/core/units.h"
+
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/solver_control.h>
 
@@ -17,8 +19,8 @@ namespace solver::coupling
 
   namespace
   {
-    constexpr double mmHg = 133.322387415; // Pa
-  }                                        // namespace
+    constexpr double mmHg = core::pascal_per_mmhg;
+  } // namespace
 
   VolumeConstrainedMechanics::VolumeConstrainedMechanics(
     mechanics::MechanicsSolver                          &mechanics,
