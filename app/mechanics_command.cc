@@ -14,6 +14,7 @@
 #include "solver/activation/rdq18_ann.h"
 #include "solver/core/input_error.h"
 #include "solver/core/progress_reporter.h"
+#include "solver/core/units.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/boundary_ids.h"
 #include "solver/geometry/boundary_surface.h"
@@ -44,8 +45,8 @@ namespace app
     using solver::mechanics::NewtonDivergence;
     using solver::mechanics::NewtonReport;
 
-    constexpr double pascal_per_mmhg = 133.322387415;
-    constexpr double ml_per_m3       = 1e6;
+    using solver::core::pascal_per_mmhg;
+    constexpr double ml_per_m3 = 1e6;
 
     /// One saved state: the pressures, volumes and the Newton effort.
     struct Sample
@@ -266,7 +267,7 @@ namespace app
         };
         const auto save = [&](const std::string &tag, const std::string &when) {
           const std::string name = "vtu/mechanics_" + tag + ".vtu";
-          solver->write_vtu((out / name).string());
+          solver->write_vtu((out / name).string(), &fibers);
           vtu_series.emplace_back(time < 0 ? 0.0 : time, name);
           if (run.frames)
             write_mechanics_frames(triangulation,
@@ -275,7 +276,8 @@ namespace app
                                    renderer.get(),
                                    out / "images",
                                    tag,
-                                   when);
+                                   when,
+                                   &fibers);
         };
 
         // 3. Inflation: quasi-static ramp of both pressures (the EDPVR).

@@ -14,6 +14,7 @@
 #include "solver/geometry/cavity_volume.h"
 #include "solver/geometry/mesh_quality.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/parallel_vtu.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_q.h>
@@ -54,8 +55,9 @@ namespace app
       data_out.attach_triangulation(triangulation);
       data_out.add_data_vector(subdomain, "rank");
       data_out.build_patches();
-      data_out.write_vtu_in_parallel(file.string(),
-                                     triangulation.get_communicator());
+      solver::io::write_vtu_atomically(data_out,
+                                       file.string(),
+                                       triangulation.get_communicator());
     }
 
     nlohmann::ordered_json

@@ -1,6 +1,9 @@
 // The SIS time loop of the 3D-0D model.
 #include "solver/coupling/electromechanics.h"
 
+#include "solver/core/units.h"
+#include "solver/io/binary_archive.h"
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 
@@ -13,8 +16,8 @@ namespace solver::coupling
 {
   namespace
   {
-    constexpr double mmHg       = 133.322387415; // Pa
-    constexpr double millilitre = 1e-6;          // m^3
+    constexpr double mmHg       = core::pascal_per_mmhg;
+    constexpr double millilitre = 1e-6; // m^3
     /// Above this end-diastolic pressure an inflation target is declared
     /// unreachable [mmHg].
     constexpr double max_diastolic_pressure_mmHg = 50;
@@ -141,6 +144,44 @@ namespace solver::coupling
     mechanics_->set_displacement(mechanics_->displacement());
     update_deformation();
     return reports;
+  }
+
+  void
+  Electromechanics::save(io::BinaryWriter &writer)
+  {
+    writer.put("coupled/time_s", time_);
+    writer.put("coupled/circulation", state_);
+    writer.put("coupled/calcium_uM", calcium_);
+    writer.put("coupled/sarcomere_length_um", sl_);
+    writer.put("coupled/wall_time_split", split_);
+    writer.put("activation/s1", force_->state(0));
+    writer.put("activation/s2", force_->state(1));
+    ep_->save(writer);
+    mechanics_->save(writer);
+    ep_->renew_preconditioner();
+    mechanics_->renew_preconditioner();
+  }
+
+  void
+  Electromechanics::load(io::BinaryReader &reader)
+  {
+    const std::size_t n_points = sl_.size();
+    reader.get("coupled/time_s", time_);
+    reader.get("coupled/circulation", state_);
+    reader.get("coupled/calcium_uM", calcium_, n_points);
+    reader.get("coupled/sarcomere_length_um", sl_, n_points);
+    reader.get("coupled/wall_time_split", split_);
+    for (unsigned k = 0; k < 2; ++k)
+      {
+        std::vector<double> values;
+        reader.get(k == 0 ? "activation/s1" : "activation/s2",
+                   values,
+                   n_points);
+        force_->set_state(k, values);
+      }
+    ep_->load(reader);
+    mechanics_->load(reader);
+    update_deformation();
   }
 
   void
