@@ -50,7 +50,7 @@ configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/app/version.h @ONLY)
 
 # ---- solver -----------------------------------------------------------------
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
-add_library(heartloop_io STATIC solver/io/atomic_file.cc solver/io/surface_vtu.cc solver/io/text_file.cc
+add_library(heartloop_io STATIC solver/io/atomic_file.cc solver/io/binary_archive.cc solver/io/surface_vtu.cc solver/io/text_file.cc
                                solver/io/vtu_surface_reader.cc)
 heartloop_setup_plain_target(heartloop_io)
 target_link_libraries(heartloop_io PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -201,6 +201,7 @@ add_library(heartloop_app STATIC
   app/wall_outputs.cc
   app/circulation_plots.cc
   app/compare_command.cc
+  app/coupled_checkpoint.cc
   app/coupled_run.cc
   app/ep_command.cc
   app/ep_parameters.cc
@@ -218,6 +219,7 @@ add_library(heartloop_app STATIC
   app/render_command.cc
   app/run_command.cc
   app/scene_loading.cc
+  app/signal_flag.cc
   app/surface_figures.cc)
 heartloop_setup_dealii_target(heartloop_app)
 target_link_libraries(heartloop_app

@@ -2,15 +2,21 @@
 #include "app/coupled_run.h"
 
 #include "app/circulation_outputs.h"
+#include "app/circulation_plots.h"
+#include "app/coupled_checkpoint.h"
 #include "app/exit_codes.h"
 #include "app/field_frames.h"
 #include "app/limit_cycle_run.h"
+#include "app/signal_flag.h"
 #include "app/wall_outputs.h"
+#include "render/backends/figure_renderer.h"
+#include "render/backends/png_file.h"
 #include "solver/activation/active_force_model.h"
 #include "solver/activation/rdq18_ann.h"
 #include "solver/circulation/state_file.h"
 #include "solver/core/input_error.h"
 #include "solver/core/progress_reporter.h"
+#include "solver/core/units.h"
 #include "solver/coupling/electromechanics.h"
 #include "solver/coupling/reference_configuration.h"
 #include "solver/fibers/fiber_generator.h"
@@ -28,6 +34,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace app
@@ -48,7 +55,8 @@ namespace app
               const HeartloopParameters &parameters,
               const CirculationState    &initial_state,
               const std::string         &scene_file,
-              const fs::path            &out)
+              const fs::path            &out,
+              const bool                 resume)
   {
     const MPI_Comm comm = MPI_COMM_WORLD;
     const bool is_root  = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
@@ -91,10 +99,55 @@ namespace app
         parameters.ep_run.prepacing_beats > 0)
       cells = prepaced_cell(parameters, comm);
 
+    // 1b. Resuming: the records of the latest checkpoint, checked against
+    // the scene before anything is computed.
+    std::string resolved_scene;
+    {
+      std::ostringstream resolved;
+      scene.print(resolved);
+      resolved_scene = resolved.str();
+    }
+    const CoupledCheckpoints        checkpoints(out, comm);
+    std::optional<fs::path>         checkpoint;
+    std::optional<CoupledRunRecord> record;
+    if (resume)
+      try
+        {
+          checkpoint = checkpoints.latest();
+          record     = checkpoints.read_record(*checkpoint, resolved_scene);
+          if (record->coarse_vertices.size() != mechanics_mesh.n_vertices())
+            throw solver::core::InputError(
+              "--resume",
+              checkpoint->string() + " holds " +
+                std::to_string(record->coarse_vertices.size()) +
+                " mesh vertices, the scene's mesh has " +
+                std::to_string(mechanics_mesh.n_vertices()));
+          say("resuming from " + checkpoint->string() +
+              " at t = " + std::to_string(record->trace.time.back()) + " s");
+        }
+      catch (const solver::core::InputError &error)
+        {
+          say("error: " + std::string(scene.locate(error).what()));
+          return bad_input;
+        }
+
     // 2. The stress-free reference configuration (paper Sec. 2.3); the EP
-    // mesh, nested in it, is refined from Omega_0.
+    // mesh, nested in it, is refined from Omega_0. A resumed run takes it
+    // from the checkpoint.
     nlohmann::ordered_json report;
-    if (reference.recover)
+    if (record)
+      {
+        report = record->report;
+        if (reference.recover)
+          {
+            solver::coupling::ReferenceConfiguration::move_vertices(
+              mechanics_mesh, record->coarse_vertices);
+            if (coupling.ep_refinements > 0)
+              solver::coupling::ReferenceConfiguration::move_vertices(
+                ep_mesh, record->coarse_vertices);
+          }
+      }
+    else if (reference.recover)
       {
         const double calcium = cells
                                  ? 1e3 * (*cells)[solver::ep::Ttp06State::Ca_i]
@@ -113,12 +166,16 @@ namespace app
             std::to_string(reference.lv_pressure) + " / " +
             std::to_string(reference.rv_pressure) +
             " Pa, T~_a P_0 = " + std::to_string(scale) + " Pa) ...");
-        const double imaged_lv =
-          CavityVolume({id::lv_endocardium},
-                       CavityVolume::lid_from_base(mechanics_mesh,
-                                                   {id::lv_endocardium},
-                                                   id::base))
+        // The LV cavity of the mesh as it is now (its lid follows the base).
+        const auto lv_volume = [&mechanics_mesh]() {
+          const std::set<dealii::types::boundary_id> lv{id::lv_endocardium};
+          return CavityVolume(lv,
+                              CavityVolume::lid_from_base(mechanics_mesh,
+                                                          lv,
+                                                          id::base))
             .reference(mechanics_mesh);
+        };
+        const double imaged_lv = lv_volume();
         try
           {
             const auto started = std::chrono::steady_clock::now();
@@ -139,14 +196,8 @@ namespace app
                 json["mismatch_mm"].push_back(1e3 * it.mismatch);
                 json["newton_iterations"].push_back(it.newton_iterations);
               }
-            json["imaged_lv_volume_mL"] = 1e6 * imaged_lv;
-            json["reference_lv_volume_mL"] =
-              1e6 *
-              CavityVolume({id::lv_endocardium},
-                           CavityVolume::lid_from_base(mechanics_mesh,
-                                                       {id::lv_endocardium},
-                                                       id::base))
-                .reference(mechanics_mesh);
+            json["imaged_lv_volume_mL"]    = 1e6 * imaged_lv;
+            json["reference_lv_volume_mL"] = 1e6 * lv_volume();
             std::ostringstream line;
             line << "Omega_0 in " << iterations.size()
                  << " iterations (vertex mismatch "
@@ -218,9 +269,10 @@ namespace app
             {
               iterations += step.newton.iterations;
               for (unsigned k = 0; k < 2; ++k)
-                edpvr[k].push_back({0,
-                                    1e6 * step.volumes[k],
-                                    step.pressures[k] / 133.322387415});
+                edpvr[k].push_back(
+                  {0,
+                   1e6 * step.volumes[k],
+                   step.pressures[k] / solver::core::pascal_per_mmhg});
             }
           report["inflation"] = {
             {"steps", inflation.size()},
@@ -247,11 +299,26 @@ namespace app
         }
       return success;
     };
-    if (const int code = start_model(initial_state); code != success)
+    if (record)
+      {
+        // Resumed: the state of the checkpoint replaces the inflation and
+        // the limit-cycle procedure (both done before it was written).
+        try
+          {
+            model = std::make_unique<Electromechanics>(setup, initial_state);
+            checkpoints.read_model(*checkpoint, *model);
+          }
+        catch (const solver::core::InputError &error)
+          {
+            say("error: " + std::string(scene.locate(error).what()));
+            return bad_input;
+          }
+      }
+    else if (const int code = start_model(initial_state); code != success)
       return code;
 
     // 3b. The limit cycle by the 3D-0D-3D procedure (Sec. 3.3).
-    if (coupling.limit_cycle.emulator)
+    if (coupling.limit_cycle.emulator && !record)
       {
         LimitCycleApproach approach =
           approach_limit_cycle(*model, parameters, edpvr, is_root);
@@ -282,10 +349,8 @@ namespace app
         fs::create_directories(out / "vtu");
         if (coupling.frames)
           fs::create_directories(out / "images");
-        std::ostringstream resolved;
-        scene.print(resolved);
         solver::io::AtomicFile::write(out / "scene.resolved.prm",
-                                      resolved.str());
+                                      resolved_scene);
       }
 
     // 5. The SIS loop; the trace holds the 0D state with the multipliers,
@@ -293,7 +358,9 @@ namespace app
     CirculationTrace                   trace;
     WallTrace                          wall;
     const solver::analysis::WallMotion wall_motion(model->mechanics());
-    const auto                         sample = [&]() {
+    double                             output_wall_s = 0;
+    const auto                         sample        = [&]() {
+      const auto started = std::chrono::steady_clock::now();
       wall.push_back(wall_motion.measure());
       trace.time.push_back(model->time());
       trace.states.push_back(model->circulation_state());
@@ -302,6 +369,9 @@ namespace app
         model->circulation().valve_flows(trace.pressures.back(),
                                          trace.states.back()));
       trace.blood_volume.push_back(model->total_blood_volume());
+      output_wall_s += std::chrono::duration<double>(
+                         std::chrono::steady_clock::now() - started)
+                         .count();
     };
     const double dt = model->time_step();
     const double duration =
@@ -312,15 +382,41 @@ namespace app
     const unsigned every   = std::max(
       1u, static_cast<unsigned>(std::lround(coupling.output_interval / dt)));
     std::unique_ptr<render::SurfaceRenderer> renderer;
+    std::unique_ptr<render::FigureRenderer>  plotter;
     if (is_root && coupling.frames)
-      renderer =
-        std::make_unique<render::SurfaceRenderer>(parameters.plots.font_size);
+      {
+        renderer =
+          std::make_unique<render::SurfaceRenderer>(parameters.plots.font_size);
+        plotter =
+          std::make_unique<render::FigureRenderer>(parameters.plots.font_size);
+      }
+    solver::core::TimeParameters coupled_time = parameters.time;
+    coupled_time.time_step                    = dt;
+    // The PV loops so far with a marker at the current state.
+    const auto write_pv_frame = [&](const std::string &tag,
+                                    const std::string &when) {
+      render::Figure figure =
+        pv_loop_figure(trace, coupled_time, parameters.plots);
+      figure.title += ", " + when;
+      const std::size_t now = trace.size() - 1;
+      figure.markers.push_back({trace.states[now][CirculationState::V_LV],
+                                trace.pressures[now].p_LV,
+                                render::palette::orange,
+                                9.0f});
+      figure.markers.push_back({trace.states[now][CirculationState::V_RV],
+                                trace.pressures[now].p_RV,
+                                render::palette::sky_blue,
+                                9.0f});
+      render::write_png(out / "images" / ("pv_loop_" + tag + ".png"),
+                        plotter->render(figure));
+    };
     std::vector<std::pair<double, std::string>> series;
     unsigned                                    frame  = 0;
     const auto                                  output = [&]() {
-      char name[48];
+      const auto started = std::chrono::steady_clock::now();
+      char       name[48];
       std::snprintf(name, sizeof name, "vtu/mechanics_%04u.vtu", frame);
-      model->mechanics().write_vtu((out / name).string());
+      model->mechanics().write_vtu((out / name).string(), &fibers);
       series.emplace_back(model->time(), name);
       std::snprintf(name, sizeof name, "vtu/ep_%04u.vtu", frame);
       model->electrophysiology().write_vtu((out / name).string());
@@ -335,7 +431,8 @@ namespace app
                                  renderer.get(),
                                  out / "images",
                                  tag,
-                                 when);
+                                 when,
+                                 &fibers);
           write_ep_frames(coupling.ep_refinements > 0 ? ep_mesh
                                                       : mechanics_mesh,
                           model->electrophysiology(),
@@ -343,16 +440,68 @@ namespace app
                           renderer.get(),
                           out / "images",
                           frame);
+          if (is_root)
+            write_pv_frame(tag, when);
         }
       ++frame;
+      output_wall_s += std::chrono::duration<double>(
+                         std::chrono::steady_clock::now() - started)
+                         .count();
     };
     nlohmann::ordered_json         steps = nlohmann::ordered_json::array();
     std::string                    failure;
     solver::core::ProgressReporter progress(duration,
                                             parameters.time.heartbeat_period);
-    sample();
-    output();
-    for (unsigned n = 1; n <= n_steps; ++n)
+    // Checkpoints every coupling/checkpoint interval, at the end and on
+    // SIGINT/SIGTERM (the step in progress is finished first).
+    const unsigned checkpoint_every =
+      coupling.checkpoint_interval > 0
+        ? std::max(1u,
+                   static_cast<unsigned>(
+                     std::lround(coupling.checkpoint_interval / dt)))
+        : 0;
+    double     previous_wall_s  = 0;
+    unsigned   first_step       = 1;
+    const auto write_checkpoint = [&](const unsigned n) {
+      const auto       started = std::chrono::steady_clock::now();
+      CoupledRunRecord now;
+      now.step   = n;
+      now.frame  = frame;
+      now.wall_s = previous_wall_s + std::chrono::duration<double>(
+                                       std::chrono::steady_clock::now() - start)
+                                       .count();
+      now.trace           = trace;
+      now.wall            = wall;
+      now.series          = series;
+      now.steps           = steps;
+      now.report          = report;
+      now.coarse_vertices = mechanics_mesh.get_vertices();
+      now.output_wall_s   = output_wall_s;
+      checkpoints.write(*model, now, resolved_scene, coupling.checkpoints_kept);
+      output_wall_s += std::chrono::duration<double>(
+                         std::chrono::steady_clock::now() - started)
+                         .count();
+    };
+    if (record)
+      {
+        trace           = record->trace;
+        wall            = record->wall;
+        series          = record->series;
+        steps           = record->steps;
+        frame           = record->frame;
+        previous_wall_s = record->wall_s;
+        output_wall_s   = record->output_wall_s;
+        first_step      = record->step + 1;
+        progress.set_start_time(model->time());
+      }
+    else
+      {
+        sample();
+        output();
+      }
+    const SignalFlag signals;
+    bool             stopped = false;
+    for (unsigned n = first_step; n <= n_steps; ++n)
       {
         try
           {
@@ -371,8 +520,14 @@ namespace app
           output();
         if (is_root)
           progress.update(model->time());
+        stopped = signals.raised(comm);
+        if (stopped || n == n_steps ||
+            (checkpoint_every > 0 && n % checkpoint_every == 0))
+          write_checkpoint(n);
+        if (stopped)
+          break;
       }
-    if (is_root && failure.empty())
+    if (is_root && failure.empty() && !stopped)
       progress.finish();
     else if (is_root)
       progress.interrupt();
@@ -393,14 +548,10 @@ namespace app
         solver::circulation::write_state_file(out / "final_state.json",
                                               trace.states.back(),
                                               trace.time.back());
-        solver::core::TimeParameters time = parameters.time;
-        time.time_step                    = dt;
         nlohmann::ordered_json biomarkers =
-          biomarkers_json(trace, time, scene_file);
-        biomarkers["tissue"] = wall_biomarkers_json(trace,
-                                                    wall,
-                                                    time.n_steps_per_beat(),
-                                                    activation);
+          biomarkers_json(trace, coupled_time, scene_file);
+        biomarkers["tissue"] = wall_biomarkers_json(
+          trace, wall, coupled_time.n_steps_per_beat(), activation);
         solver::io::AtomicFile::write(out / "biomarkers.json",
                                       biomarkers.dump(2) + "\n");
         write_wall_csv(trace, wall, out / "wall_traces.csv");
@@ -408,7 +559,7 @@ namespace app
         if (parameters.plots.enabled && trace.size() > 1)
           {
             HeartloopParameters plotted = parameters;
-            plotted.time                = time;
+            plotted.time                = coupled_time;
             write_plots(trace, plotted, out / "plots");
           }
         const auto &split = model->time_split();
@@ -419,22 +570,40 @@ namespace app
         report["time_step_s"] = dt;
         report["substeps"]    = coupling.substeps;
         report["wall_time_s"] = {{"total",
-                                  std::chrono::duration<double>(
-                                    std::chrono::steady_clock::now() - start)
-                                    .count()},
+                                  previous_wall_s +
+                                    std::chrono::duration<double>(
+                                      std::chrono::steady_clock::now() - start)
+                                      .count()},
                                  {"electrophysiology", split.electrophysiology},
                                  {"activation", split.activation},
                                  {"mechanics", split.mechanics},
-                                 {"circulation", split.circulation}};
-        report["steps"]       = steps;
-        report["failure"]     = failure;
+                                 {"circulation", split.circulation},
+                                 {"output", output_wall_s}};
+        if (record)
+          report["resumed_from"] = checkpoint->string();
+        report["steps"]   = steps;
+        report["failure"] = failure;
         solver::io::AtomicFile::write(out / "coupled_report.json",
                                       report.dump(2) + "\n");
       }
+    // mpirun aborts the job when the first rank exits with a non-zero code:
+    // no rank leaves before rank 0's records are complete.
+    MPI_Barrier(comm);
     if (!failure.empty())
       {
         say("run failed: " + failure + "; outputs so far in " + out.string());
         return run_failure;
+      }
+    if (stopped)
+      {
+        char when[64];
+        std::snprintf(when, sizeof when, "%.4g", model->time());
+        say(std::string("interrupted (signal ") +
+            std::to_string(SignalFlag::signal()) + ") at t = " + when +
+            " s; checkpoint and outputs so far in " + out.string() +
+            "; continue with: heartloop run " + scene_file + " --resume " +
+            out.string());
+        return interrupted;
       }
     if (is_root)
       std::cout << fs::absolute(out).lexically_normal().string() << '\n';

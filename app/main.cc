@@ -24,10 +24,11 @@ int
 main(int argc, char **argv)
 {
   // 1. Commands and their options.
-  CLI::App cli{
-    "heartloop " HEARTLOOP_VERSION
-    ": closed-loop cardiac electromechanics with off-screen "
-    "rendering.\nExit codes: 0 success, 1 run failure, 2 bad input."};
+  CLI::App cli{"heartloop " HEARTLOOP_VERSION
+               ": closed-loop cardiac electromechanics with off-screen "
+               "rendering.\nExit codes: 0 success, 1 run failure, 2 bad input, "
+               "3 interrupted "
+               "(SIGINT/SIGTERM; a checkpoint was written)."};
   cli.set_version_flag("--version", "heartloop " HEARTLOOP_VERSION);
   cli.require_subcommand(1, 1);
 

@@ -45,8 +45,10 @@ namespace app
       "coupling/enabled = true the 3D-0D electromechanics (EP, activation, "
       "mechanics with the cavity volumes as constraints); writes "
       "scene.resolved.prm, traces.csv, biomarkers.json, final_state.json and "
-      "plots/ (3D-0D: also vtu/, images/, coupled_report.json) into the "
-      "output folder, whose path is printed last.");
+      "plots/ (3D-0D: also vtu/, images/, coupled_report.json and "
+      "checkpoints/) into the output folder, whose path is printed last. "
+      "SIGINT/SIGTERM stop a 3D-0D run after the current step with a "
+      "checkpoint (exit 3); --resume continues it.");
     command
       ->add_option("SCENE", options.scene_file, "scene file (.prm or .json)")
       ->required();
@@ -56,6 +58,12 @@ namespace app
     command->add_option("--set",
                         options.overrides,
                         "override an entry: section/entry=value (repeatable)");
+    command->add_option("--resume",
+                        options.resume_directory,
+                        "continue the 3D-0D run in this folder from its "
+                        "latest checkpoint (the same scene, only its length "
+                        "and checkpoint entries may change; the same number "
+                        "of ranks); outputs go on in that folder");
     return command;
   }
 
@@ -94,11 +102,29 @@ namespace app
 
     // 3. Output folder, and exactly what runs: a state file is recorded by
     // its absolute path, so that the resolved scene reruns from anywhere.
+    const bool     resume = !options.resume_directory.empty();
     const fs::path out =
-      options.output_directory.empty()
+      resume ? fs::path(options.resume_directory)
+      : options.output_directory.empty()
         ? fs::path("out") / fs::path(options.scene_file).stem()
         : fs::path(options.output_directory);
     std::error_code ignored;
+    const auto      refuse = [&](const std::string &why) {
+      if (is_root)
+        std::cerr << "heartloop: error: --resume " << out.string() << ": "
+                  << why << '\n';
+      return bad_input;
+    };
+    if (resume && !options.output_directory.empty() &&
+        fs::weakly_canonical(options.output_directory) !=
+          fs::weakly_canonical(out))
+      return refuse("a resumed run writes into its own folder; drop --out");
+    if (resume && !parameters.coupling.enabled)
+      return refuse("checkpoints are written by 3D-0D runs "
+                    "(coupling/enabled = true); a 0D run takes seconds, "
+                    "rerun it");
+    if (resume && !fs::is_directory(out, ignored))
+      return refuse("no such folder");
     if (fs::exists(out, ignored) && !fs::is_directory(out, ignored))
       {
         if (is_root)
@@ -118,7 +144,7 @@ namespace app
       try
         {
           return run_coupled(
-            scene, parameters, initial_state, options.scene_file, out);
+            scene, parameters, initial_state, options.scene_file, out, resume);
         }
       catch (const std::exception &error)
         {

@@ -1,4 +1,5 @@
 // heartloop run SCENE [--out DIR] [--set section/entry=value ...]
+//               [--resume RUN_DIR]
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -13,6 +14,8 @@ namespace app
     std::string              scene_file;
     std::string              output_directory;
     std::vector<std::string> overrides;
+    /// A 3D-0D run's folder to continue from its latest checkpoint.
+    std::string resume_directory;
   };
 
   /// Declares the subcommand and its options; returns it.

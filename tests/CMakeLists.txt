@@ -34,7 +34,7 @@ heartloop_unit_test(circulation_tests DEALII ON
   LIBRARIES heartloop_circulation heartloop_analysis)
 
 heartloop_unit_test(core_tests DEALII ON
-  SOURCES core/scene_test.cc core/progress_reporter_test.cc
+  SOURCES core/scene_test.cc core/progress_reporter_test.cc core/binary_archive_test.cc
   LIBRARIES heartloop_core)
 
 heartloop_unit_test(geometry_tests MPI

@@ -80,11 +80,11 @@ namespace solver::core
     const unsigned beat =
       std::min(n_beats,
                1 + static_cast<unsigned>(std::floor(t / heartbeat_period_)));
+    const double      done = t - start_time_, left = end_time_ - t;
     const std::string eta =
-      final ? "done"
-      : fraction > 0
-        ? "ETA " + format_duration(wall * (1 - fraction) / fraction)
-        : "ETA --";
+      final      ? "done"
+      : done > 0 ? "ETA " + format_duration(wall * std::max(0.0, left) / done)
+                 : "ETA --";
     std::fprintf(stream_,
                  "%sbeat %u/%u  t = %.3f s  %3.0f%%  wall %s  %s%s",
                  terminal_ ? "\r\033[K" : "",

@@ -23,6 +23,13 @@ namespace solver::core
                      std::FILE *stream       = stderr,
                      double     log_interval = 5.0);
 
+    /// A resumed run starts at @p t [s]: the ETA counts from there.
+    void
+    set_start_time(double t)
+    {
+      start_time_ = t;
+    }
+
     /// Report that simulated time @p t [s] has been reached.
     void
     update(double t);
@@ -47,6 +54,7 @@ namespace solver::core
     write(double t, bool final);
 
     double            end_time_;
+    double            start_time_ = 0;
     double            heartbeat_period_;
     std::FILE        *stream_;
     double            log_interval_;

@@ -48,6 +48,17 @@ namespace solver::coupling
                       Double(0),
                       "VTU and frames every this long [s]");
     prm.declare_entry("frames", "true", Bool(), "PNG frames with the VTUs");
+    prm.declare_entry("checkpoint interval",
+                      "0.1",
+                      Double(0),
+                      "a checkpoint (checkpoints/ in the output folder: "
+                      "the whole state, for heartloop run --resume) every "
+                      "this long [s]; 0: only at the end and on SIGINT or "
+                      "SIGTERM");
+    prm.declare_entry("checkpoints kept",
+                      "2",
+                      Integer(1, 1000),
+                      "the latest checkpoints kept; older ones are removed");
     prm.enter_subsection("saddle point");
     prm.declare_entry("increment tolerance",
                       "1e-7",
@@ -95,6 +106,8 @@ namespace solver::coupling
     duration                  = prm.get_double("duration");
     output_interval           = prm.get_double("output interval");
     frames                    = prm.get_bool("frames");
+    checkpoint_interval       = prm.get_double("checkpoint interval");
+    checkpoints_kept          = prm.get_integer("checkpoints kept");
     prm.enter_subsection("saddle point");
     saddle_point.increment_tolerance = prm.get_double("increment tolerance");
     saddle_point.volume_tolerance    = prm.get_double("volume tolerance");

@@ -46,7 +46,10 @@ namespace solver::coupling
     /// Outputs (VTU, frames) every this long [s].
     double output_interval;
     /// PNG frames with the VTUs.
-    bool                             frames;
+    bool frames;
+    /// A checkpoint every this long [s] (0: at the end and on a signal).
+    double                           checkpoint_interval;
+    unsigned                         checkpoints_kept;
     SaddlePointParameters            saddle_point;
     ReferenceConfigurationParameters reference_configuration;
     LimitCycleParameters             limit_cycle;

@@ -18,6 +18,12 @@
 #include <array>
 #include <memory>
 
+namespace solver::io
+{
+  class BinaryReader;
+  class BinaryWriter;
+} // namespace solver::io
+
 namespace solver::coupling
 {
   /// Everything the coupled model is built from. References are not owned
@@ -84,6 +90,24 @@ namespace solver::coupling
      */
     std::vector<ConstrainedStepReport>
     inflate_to_end_diastole();
+
+    /**
+     * Writes this rank's part of a checkpoint: t, the 0D state, the EP
+     * state (potentials, cells, activation times), the force model's
+     * states, the mechanics (d^n, d^{n-1}, pressures, T_a) and the wall time
+     * split. Then renews the preconditioners, as load() does, so that the
+     * run continuing from here and a run resumed from the file are the
+     * same computation (bit for bit on the same number of ranks).
+     */
+    void
+    save(io::BinaryWriter &writer);
+
+    /// Replaces the state by what save() wrote, on the same meshes, scene
+    /// and number of ranks (instead of inflate_to_end_diastole()); the
+    /// deformation of the EP mesh (MEF) follows from d^n. Collective.
+    /// @throws io::ArchiveError for a file that does not fit.
+    void
+    load(io::BinaryReader &reader);
 
     /// One step of the SIS scheme.
     /// @throws mechanics::NewtonDivergence (mechanics), std::runtime_error

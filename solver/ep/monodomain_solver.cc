@@ -5,6 +5,8 @@
 #include "solver/core/input_error.h"
 #include "solver/ep/ttp06_kernel.h"
 #include "solver/geometry/boundary_ids.h"
+#include "solver/io/parallel_vtu.h"
+#include "solver/io/vector_archive.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/numbers.h>
@@ -663,6 +665,42 @@ namespace solver::ep
     data_out.add_data_vector(calcium(), "calcium");
     data_out.add_data_vector(activation_time(), "activation_time");
     data_out.build_patches();
-    data_out.write_vtu_in_parallel(path, communicator_);
+    io::write_vtu_atomically(data_out, path, communicator_);
+  }
+
+  void
+  MonodomainSolver::save(io::BinaryWriter &writer) const
+  {
+    writer.put("ep/time_ms", time_);
+    writer.put("ep/n_steps", n_steps_);
+    writer.put("ep/total_cg_iterations", total_n_iterations_);
+    writer.put("ep/bdf2_history", static_cast<unsigned char>(history_valid_));
+    io::put_owned(writer, "ep/u_n", potential_);
+    io::put_owned(writer, "ep/u_n-1", previous_potential_);
+    io::put_owned(writer, "ep/activation_time", activation_owned_);
+    std::vector<Ttp06State> cells;
+    if (cells_)
+      for (std::size_t c = 0; c < cells_->n_cells(); ++c)
+        cells.push_back(cells_->state(c));
+    writer.put("ep/cells", cells);
+  }
+
+  void
+  MonodomainSolver::load(io::BinaryReader &reader)
+  {
+    unsigned char bdf2 = 0;
+    reader.get("ep/time_ms", time_);
+    reader.get("ep/n_steps", n_steps_);
+    reader.get("ep/total_cg_iterations", total_n_iterations_);
+    reader.get("ep/bdf2_history", bdf2);
+    history_valid_ = bdf2 != 0;
+    io::get_owned(reader, "ep/u_n", potential_);
+    io::get_owned(reader, "ep/u_n-1", previous_potential_);
+    io::get_owned(reader, "ep/activation_time", activation_owned_);
+    std::vector<Ttp06State> cells;
+    reader.get("ep/cells", cells, cells_ ? cells_->n_cells() : 0);
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      cells_->set_state(c, cells[c]);
+    renew_preconditioner();
   }
 } // namespace solver::ep

@@ -20,6 +20,12 @@
 #include <string>
 #include <vector>
 
+namespace solver::io
+{
+  class BinaryReader;
+  class BinaryWriter;
+} // namespace solver::io
+
 namespace solver::ep
 {
   class Ttp06Kernel;
@@ -189,6 +195,25 @@ namespace solver::ep
     /// Number of nodes not activated yet, summed over ranks. Collective.
     dealii::types::global_dof_index
     n_inactive_nodes() const;
+
+    /// Writes the state of a checkpoint: u^n, u^{n-1}, the activation times,
+    /// every cell's TTP06 state, the step counters. Per rank (owned dofs).
+    void
+    save(io::BinaryWriter &writer) const;
+
+    /// Reads what save() wrote on the same mesh and number of ranks, and
+    /// renews the preconditioner. The deformation (MEF) is not part of the
+    /// state: set it again with set_deformation(). Collective.
+    void
+    load(io::BinaryReader &reader);
+
+    /// The next step sets up a new AMG. A checkpoint calls it, so that a
+    /// resumed run and the uninterrupted one use the same preconditioners.
+    void
+    renew_preconditioner()
+    {
+      rebuild_preconditioner_ = true;
+    }
 
     /// Writes u [mV], Ca_i [mM] and the activation time [ms] to @p path
     /// (one .vtu written by all ranks, write_vtu_in_parallel). Collective.

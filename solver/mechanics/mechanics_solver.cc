@@ -10,6 +10,8 @@
 #include "solver/mechanics/mechanics_solver.h"
 
 #include "solver/fibers/fiber_field.h"
+#include "solver/io/parallel_vtu.h"
+#include "solver/io/vector_archive.h"
 #include "solver/mechanics/stress_indicators.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -360,6 +362,33 @@ namespace solver::mechanics
   {
     displacement_     = displacement;
     old_displacement_ = displacement;
+  }
+
+  void
+  MechanicsSolver::save(io::BinaryWriter &writer) const
+  {
+    writer.put("mechanics/time_s", time_);
+    writer.put("mechanics/time_step_s", time_step_);
+    writer.put("mechanics/pressures_Pa",
+               std::array<double, 2>{{lv_pressure_, rv_pressure_}});
+    io::put_owned(writer, "mechanics/d_n", displacement_);
+    io::put_owned(writer, "mechanics/d_n-1", old_displacement_);
+    writer.put("mechanics/T_a", active_tension_);
+  }
+
+  void
+  MechanicsSolver::load(io::BinaryReader &reader)
+  {
+    std::array<double, 2> pressures{};
+    reader.get("mechanics/time_s", time_);
+    reader.get("mechanics/time_step_s", time_step_);
+    reader.get("mechanics/pressures_Pa", pressures);
+    lv_pressure_ = pressures[0];
+    rv_pressure_ = pressures[1];
+    io::get_owned(reader, "mechanics/d_n", displacement_);
+    io::get_owned(reader, "mechanics/d_n-1", old_displacement_);
+    reader.get("mechanics/T_a", active_tension_, active_tension_.size());
+    renew_preconditioner();
   }
 
   std::vector<double>
@@ -1412,7 +1441,8 @@ namespace solver::mechanics
   }
 
   void
-  MechanicsSolver::write_vtu(const std::string &path) const
+  MechanicsSolver::write_vtu(const std::string        &path,
+                             const fibers::FiberField *fibers) const
   {
     const CellFields   fields = cell_fields();
     dealii::DataOut<3> data_out;
@@ -1430,12 +1460,26 @@ namespace solver::mechanics
     data_out.add_data_vector(fields.s_ff, "S_ff");
     data_out.add_data_vector(fields.s_ss, "S_ss");
     data_out.add_data_vector(fields.s_nn, "S_nn");
+    // The reference fiber frame (constant in time; with the displacement,
+    // ParaView's glyphs show it on the warped mesh).
+    dealii::DoFHandler<3> frame_dofs(triangulation_);
+    std::vector<Vector>   frame; // alive until written, never reallocated
+    frame.reserve(3);
+    if (fibers)
+      {
+        frame_dofs.distribute_dofs(dealii::FESystem<3>(dealii::FE_Q<3>(1), 3));
+        for (const auto &[name, direction] : {std::pair{"f0", &fibers->f0},
+                                              std::pair{"s0", &fibers->s0},
+                                              std::pair{"n0", &fibers->n0}})
+          {
+            frame.push_back(fibers->as_vector_field(*direction, frame_dofs));
+            data_out.add_data_vector(frame_dofs,
+                                     frame.back(),
+                                     std::vector<std::string>(3, name),
+                                     vector_kind);
+          }
+      }
     data_out.build_patches(*mapping_, parameters_.degree);
-    const MPI_Comm    comm      = triangulation_.get_communicator();
-    const std::string temporary = path + ".partial";
-    data_out.write_vtu_in_parallel(temporary, comm);
-    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      std::filesystem::rename(temporary, path);
-    MPI_Barrier(comm);
+    io::write_vtu_atomically(data_out, path, triangulation_.get_communicator());
   }
 } // namespace solver::mechanics

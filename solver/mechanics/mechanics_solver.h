@@ -37,6 +37,12 @@ namespace solver::fibers
   struct FiberField;
 }
 
+namespace solver::io
+{
+  class BinaryReader;
+  class BinaryWriter;
+} // namespace solver::io
+
 namespace solver::mechanics
 {
   /// Which boundary ids carry which condition (an id may appear once).
@@ -264,6 +270,25 @@ namespace solver::mechanics
     void
     set_displacement(const Vector &displacement);
 
+    /// Writes the state of a checkpoint: d^n, d^{n-1}, the pressures, T_a,
+    /// the time and step. Per rank (owned dofs, local quadrature points).
+    void
+    save(io::BinaryWriter &writer) const;
+
+    /// Reads what save() wrote on the same mesh, degree and number of
+    /// ranks; the next tangent solve sets up a new preconditioner.
+    /// Collective.
+    void
+    load(io::BinaryReader &reader);
+
+    /// The next tangent solve sets up a new preconditioner (checkpoints: a
+    /// resumed run and the uninterrupted one solve alike).
+    void
+    renew_preconditioner()
+    {
+      reuse_preconditioner_ = false;
+    }
+
     const dealii::DoFHandler<3> &
     dof_handler() const
     {
@@ -322,10 +347,12 @@ namespace solver::mechanics
     CellFields
     cell_fields() const;
 
-    /// Writes the displacement, |d| and the cell fields to one .vtu file at
-    /// @p path (all ranks write into it; it appears whole, by a rename).
+    /// Writes the displacement, the cell fields and, with @p fibers (on
+    /// this triangulation), f0, s0 and n0 as vector fields to one .vtu file
+    /// at @p path (all ranks write into it; it appears whole, by a rename).
     void
-    write_vtu(const std::string &path) const;
+    write_vtu(const std::string        &path,
+              const fibers::FiberField *fibers = nullptr) const;
 
     /// Index of quadrature point @p q of a locally owned cell.
     unsigned
