@@ -14,6 +14,7 @@
 #include "solver/geometry/boundary_ids.h"
 #include "solver/geometry/boundary_surface.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/parallel_vtu.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -40,38 +41,6 @@ namespace app
     using Triangulation      = dealii::parallel::distributed::Triangulation<3>;
     using Vector             = dealii::TrilinosWrappers::MPI::Vector;
     constexpr double degrees = 180.0 / 3.14159265358979323846;
-
-    /// The three scalar component vectors of a direction as one vector of a
-    /// Q1^3 DoFHandler, for ParaView's glyph filter.
-    Vector
-    as_vector_field(const FiberField            &field,
-                    const std::array<Vector, 3> &direction,
-                    const dealii::DoFHandler<3> &vector_dofs,
-                    const dealii::IndexSet      &vector_relevant)
-    {
-      Vector owned(vector_dofs.locally_owned_dofs(),
-                   vector_dofs.get_communicator());
-      auto   scalar_cell = field.dof_handler->begin_active();
-      for (const auto &cell : vector_dofs.active_cell_iterators())
-        {
-          if (cell->is_locally_owned())
-            for (unsigned v = 0; v < cell->n_vertices(); ++v)
-              for (unsigned c = 0; c < 3; ++c)
-                {
-                  const auto dof = cell->vertex_dof_index(v, c);
-                  if (owned.in_local_range(dof))
-                    owned(dof) =
-                      direction[c](scalar_cell->vertex_dof_index(v, 0));
-                }
-          ++scalar_cell;
-        }
-      owned.compress(dealii::VectorOperation::insert);
-      Vector ghosted(vector_dofs.locally_owned_dofs(),
-                     vector_relevant,
-                     vector_dofs.get_communicator());
-      ghosted = owned;
-      return ghosted;
-    }
 
     std::vector<solver::geometry::NodalField>
     nodal_fields(const FiberField &field)
@@ -220,9 +189,6 @@ namespace app
           create_output_folder(scene, out);
         dealii::DoFHandler<3> vector_dofs(triangulation);
         vector_dofs.distribute_dofs(dealii::FESystem<3>(dealii::FE_Q<3>(1), 3));
-        dealii::IndexSet vector_relevant;
-        dealii::DoFTools::extract_locally_relevant_dofs(vector_dofs,
-                                                        vector_relevant);
         dealii::DataOut<3> data_out;
         const FiberField  &first = fields.front();
         data_out.add_data_vector(*first.dof_handler, first.psi, "psi");
@@ -248,8 +214,8 @@ namespace app
                   std::pair{"s0_", &fields[m].s0},
                   std::pair{"n0_", &fields[m].n0}})
               {
-                directions.push_back(as_vector_field(
-                  fields[m], *direction, vector_dofs, vector_relevant));
+                directions.push_back(
+                  fields[m].as_vector_field(*direction, vector_dofs));
                 data_out.add_data_vector(vector_dofs,
                                          directions.back(),
                                          std::vector<std::string>(3,
@@ -258,7 +224,9 @@ namespace app
               }
           }
         data_out.build_patches();
-        data_out.write_vtu_in_parallel((out / "fibers.vtu").string(), comm);
+        solver::io::write_vtu_atomically(data_out,
+                                         (out / "fibers.vtu").string(),
+                                         comm);
 
         // 4. Images: potentials on the surface; fibers on the epicardium and
         //    through the mid-ventricular slice.

@@ -4,6 +4,7 @@
 #include "app/surface_figures.h"
 #include "render/backends/png_file.h"
 #include "solver/ep/ttp06_initializer.h"
+#include "solver/geometry/boundary_ids.h"
 #include "solver/geometry/boundary_surface.h"
 #include "solver/mechanics/nodal_fields.h"
 
@@ -109,9 +110,10 @@ namespace app
     render::SurfaceRenderer                               *renderer,
     const fs::path                                        &folder,
     const std::string                                     &tag,
-    const std::string                                     &when)
+    const std::string                                     &when,
+    const solver::fibers::FiberField                      *fibers)
   {
-    const solver::mechanics::NodalFields      nodal(solver);
+    const solver::mechanics::NodalFields      nodal(solver, fibers);
     std::vector<solver::geometry::NodalField> fields;
     for (const auto &[name, values] : nodal.fields())
       fields.push_back({name, &values});
@@ -157,6 +159,43 @@ namespace app
     draw("S_ff", "S_ff", "kPa", render::ColormapKind::diverging, "S_ff");
     draw("S_ss", "S_ss", "kPa", render::ColormapKind::diverging, "S_ss");
     draw("S_nn", "S_nn", "kPa", render::ColormapKind::diverging, "S_nn");
+    if (!fibers)
+      return;
+
+    // Fibers on the warped epicardium: every k-th node, at x = X + d, along
+    // F f0, coloured by the helix angle of f0.
+    std::vector<bool> on_epicardium(surface.points.size(), false);
+    for (std::size_t q = 0; q < surface.quads.size(); ++q)
+      if (surface.ids[q] == solver::geometry::boundary_id::epicardium)
+        for (const unsigned v : surface.quads[q])
+          on_epicardium[v] = true;
+    std::size_t n_epicardial = 0;
+    for (const bool on : on_epicardium)
+      n_epicardial += on;
+    const std::size_t   stride = std::max<std::size_t>(1, n_epicardial / 4000);
+    render::FiberGlyphs glyphs;
+    for (std::size_t i = 0, k = 0; i < surface.points.size(); ++i)
+      if (on_epicardium[i] && k++ % stride == 0)
+        {
+          const auto &p = surface.points[i];
+          const auto &d = warp.values[i];
+          glyphs.starts.push_back(
+            {{static_cast<float>(picture_scale * p[0]) + d[0],
+              static_cast<float>(picture_scale * p[1]) + d[1],
+              static_cast<float>(picture_scale * p[2]) + d[2]}});
+          glyphs.directions.push_back(
+            {{static_cast<float>(surface.point_fields.at("f_x")[i]),
+              static_cast<float>(surface.point_fields.at("f_y")[i]),
+              static_cast<float>(surface.point_fields.at("f_z")[i])}});
+          glyphs.helix_angles.push_back(
+            static_cast<float>(surface.point_fields.at("helix_angle")[i]));
+        }
+    render::SurfaceMesh mesh = tagged_surface(surface);
+    mesh.warp                = warp;
+    view.colouring           = render::View3D::Colouring::uniform;
+    view.title               = "Fibers F f0 (warped epicardium), " + when;
+    render::write_png(folder / ("fibers_" + tag + ".png"),
+                      renderer->render(mesh, view, &glyphs));
   }
 
 } // namespace app

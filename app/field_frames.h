@@ -6,6 +6,7 @@
 #include "render/scene3d/surface_renderer.h"
 #include "solver/ep/monodomain_solver.h"
 #include "solver/ep/ttp06_cell.h"
+#include "solver/fibers/fiber_field.h"
 #include "solver/mechanics/mechanics_solver.h"
 
 #include <deal.II/distributed/tria.h>
@@ -33,8 +34,10 @@ namespace app
     unsigned                                               frame);
 
   /// displacement_TAG.png (|d| on the warped surface) and S_ff, S_ss, S_nn
-  /// (diverging colormap, kPa) of the mechanics state; titles end in
-  /// @p when. Collective like write_ep_frames().
+  /// (diverging colormap, kPa) of the mechanics state; with @p fibers also
+  /// fibers_TAG.png (the current fiber direction F f0 on the warped
+  /// epicardium, coloured by the helix angle of f0); titles end in @p when.
+  /// Collective like write_ep_frames().
   void
   write_mechanics_frames(
     const dealii::parallel::distributed::Triangulation<3> &triangulation,
@@ -43,5 +46,6 @@ namespace app
     render::SurfaceRenderer                               *renderer,
     const std::filesystem::path                           &folder,
     const std::string                                     &tag,
-    const std::string                                     &when);
+    const std::string                                     &when,
+    const solver::fibers::FiberField                      *fibers = nullptr);
 } // namespace app

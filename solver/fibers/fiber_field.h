@@ -80,6 +80,13 @@ namespace solver::fibers
     static dealii::Tensor<1, 3>
     at(const std::array<Vector, 3>    &direction,
        dealii::types::global_dof_index dof);
+
+    /// The three component vectors of @p direction (f0, s0 or n0) as one
+    /// ghosted vector of @p vector_dofs, a Q1^3 DoFHandler on the same
+    /// triangulation: a vector field for VTU files (ParaView's glyphs).
+    Vector
+    as_vector_field(const std::array<Vector, 3> &direction,
+                    const dealii::DoFHandler<3> &vector_dofs) const;
   };
 
   /**
