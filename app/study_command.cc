@@ -261,6 +261,14 @@ namespace app
                         options.overrides,
                         "override an entry of every case: section/entry=value "
                         "(repeatable, after the resolution's)");
+    command
+      ->add_option("--cases",
+                   options.only_cases,
+                   "run only these cases (cross-fibers: i ii iii iv v; "
+                   "fiber-methods: drbm brbm rrbm); the tables show every "
+                   "case whose folder exists in --out, so a study can be run "
+                   "in parts")
+      ->delimiter(',');
     return command;
   }
 
@@ -283,10 +291,26 @@ namespace app
           return bad_input;
         }
 
+    for (const auto &name : options.only_cases)
+      if (std::none_of(cases.begin(), cases.end(), [&](const Case &c) {
+            return c.name == name;
+          }))
+        {
+          if (is_root)
+            std::cerr << "heartloop: error: --cases: no case '" << name
+                      << "' in the " << options.study << " study\n";
+          return bad_input;
+        }
+
     // 1. The runs, one after the other.
     int status = success;
     for (std::size_t k = 0; k < cases.size(); ++k)
       {
+        if (!options.only_cases.empty() &&
+            std::find(options.only_cases.begin(),
+                      options.only_cases.end(),
+                      cases[k].name) == options.only_cases.end())
+          continue;
         RunOptions run_options;
         run_options.scene_file =
           (fs::path(options.scenes) / cases[k].scene).string();

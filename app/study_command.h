@@ -17,6 +17,9 @@ namespace app
     std::string              scenes     = "scenes"; ///< folder of the scenes
     std::string              output_directory;
     std::vector<std::string> overrides;
+    /// Cases to run ("i", "drbm", ...); empty: all. The tables show every
+    /// case whose folder exists, so a study can be run in parts.
+    std::vector<std::string> only_cases;
   };
 
   CLI::App *

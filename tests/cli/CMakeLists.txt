@@ -279,3 +279,24 @@ add_test(NAME cli.newton_log_two_ranks
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.newton_log_two_ranks PROPERTIES LABELS "cli;mpi" TIMEOUT 120
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;HEARTLOOP_NEWTON_LOG=1")
+
+# Checkpoints and --resume: a run resumed after a crash repeats the
+# uninterrupted one byte for byte (1 and 2 ranks); SIGTERM stops a run with
+# a checkpoint and exit 3, and it resumes to the end.
+foreach(ranks 1 2)
+  add_test(NAME cli.checkpoint_resume_np${ranks}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume.sh
+                   $<TARGET_FILE:heartloop> ${WORK}/checkpoint_np${ranks} ${ranks}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.checkpoint_resume_np${ranks} PROPERTIES LABELS "cli;mpi" TIMEOUT 900)
+endforeach()
+# Bad --resume: no checkpoint, another scene, a 0D scene.
+heartloop_cli_test(resume_without_checkpoint EXIT 2 ONE_LINE
+  ARGS run scenes/demo.prm --resume ${DATA} --set "ep run/prepacing beats=0"
+  STDERR "--resume.*no checkpoint in")
+heartloop_cli_test(resume_zero_d EXIT 2 ONE_LINE
+  ARGS run scenes/circulation_0d.prm --resume ${DATA}
+  STDERR "--resume .*: checkpoints are written by 3D-0D runs")
+heartloop_cli_test(study_unknown_case EXIT 2 ONE_LINE
+  ARGS study fiber-methods --cases drbm,xyz --out ${WORK}/study_unknown_case
+  STDERR "--cases: no case 'xyz' in the fiber-methods study" ABSENT ${WORK}/study_unknown_case)
