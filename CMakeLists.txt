@@ -214,6 +214,7 @@ add_library(heartloop_app STATIC
   app/mechanics_command.cc
   app/mechanics_run_parameters.cc
   app/mesh_command.cc
+  app/movie_command.cc
   app/niederer_command.cc
   app/params_command.cc
   app/render_command.cc

@@ -7,6 +7,7 @@
 #include "app/land2015_command.h"
 #include "app/mechanics_command.h"
 #include "app/mesh_command.h"
+#include "app/movie_command.h"
 #include "app/niederer_command.h"
 #include "app/params_command.h"
 #include "app/render_command.h"
@@ -43,6 +44,7 @@ main(int argc, char **argv)
   app::RenderOptions    render_options;
   app::MechanicsOptions mechanics_options;
   app::StudyOptions     study_options;
+  app::MovieOptions     movie_options;
   const CLI::App       *run    = app::add_run_command(cli, run_options);
   const CLI::App       *params = app::add_params_command(cli, params_options);
   const CLI::App *compare      = app::add_compare_command(cli, compare_options);
@@ -55,6 +57,7 @@ main(int argc, char **argv)
   const CLI::App *mechanics =
     app::add_mechanics_command(cli, mechanics_options);
   const CLI::App *study = app::add_study_command(cli, study_options);
+  const CLI::App *movie = app::add_movie_command(cli, movie_options);
 
   // 2. Parse; a bad command line is bad input.
   try
@@ -120,5 +123,7 @@ main(int argc, char **argv)
     return app::render_frame(render_options);
   if (compare->parsed())
     return app::compare(compare_options);
+  if (movie->parsed())
+    return app::make_movie(movie_options);
   return app::bad_input;
 }

@@ -14,6 +14,7 @@ packages=(
   libosmesa6-dev libimgui-dev libstb-dev libpng-dev fonts-dejavu-core
   libeigen3-dev libgmsh-dev gmsh      # geometry (3D modules)
   libcli11-dev nlohmann-json3-dev
+  ffmpeg                              # heartloop movie (MP4 of the frames)
   libgtest-dev libbenchmark-dev clang-format
 )
 

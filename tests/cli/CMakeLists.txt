@@ -24,7 +24,7 @@ endfunction()
 
 heartloop_cli_test(version EXIT 0 ARGS --version STDOUT "^heartloop [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 heartloop_cli_test(help EXIT 0 ARGS --help STDOUT "Exit codes: 0 success, 1 run failure, 2 bad input")
-foreach(command run params compare mesh fibers render ep niederer mechanics land2015 study)
+foreach(command run params compare mesh fibers render ep niederer mechanics land2015 study movie)
   heartloop_cli_test(help_${command} EXIT 0 ARGS ${command} --help STDOUT "Usage:.*${command}")
 endforeach()
 heartloop_cli_test(no_command EXIT 2 ARGS STDERR "heartloop: error:")
@@ -300,3 +300,24 @@ heartloop_cli_test(resume_zero_d EXIT 2 ONE_LINE
 heartloop_cli_test(study_unknown_case EXIT 2 ONE_LINE
   ARGS study fiber-methods --cases drbm,xyz --out ${WORK}/study_unknown_case
   STDERR "--cases: no case 'xyz' in the fiber-methods study" ABSENT ${WORK}/study_unknown_case)
+
+# Movies of the demo step's frames (frames 0000 and 0001): the paper's
+# multi-panel layout through ffmpeg, an unknown series, no images, no ffmpeg.
+set_tests_properties(cli.run_demo_one_step PROPERTIES FIXTURES_SETUP demo_frames)
+heartloop_cli_test(movie_baseline_layout EXIT 0
+  ARGS movie ${WORK}/demo --layout baseline --fps 2
+  STDOUT "movies/baseline.mp4\n$" PRESENT ${WORK}/demo/movies/baseline_frames/panel_0001.png)
+heartloop_cli_test(movie_one_series EXIT 0
+  ARGS movie ${WORK}/demo --field S_ff --out ${WORK}/demo_S_ff.mp4
+  STDOUT "demo_S_ff.mp4\n$" PRESENT ${WORK}/demo_S_ff.mp4)
+heartloop_cli_test(movie_unknown_series EXIT 2 ONE_LINE
+  ARGS movie ${WORK}/demo --field nope
+  STDERR "--field nope: no nope_NNNN.png in .*images .there: S_ff, S_nn, S_ss, calcium")
+heartloop_cli_test(movie_without_images EXIT 2 ONE_LINE
+  ARGS movie ${DATA} --field calcium STDERR "no images/ folder")
+heartloop_cli_test(movie_without_ffmpeg EXIT 1 ONE_LINE
+  ARGS movie ${WORK}/demo --field calcium --out ${WORK}/no_ffmpeg.mp4
+  STDERR "ffmpeg not found on PATH" ABSENT ${WORK}/no_ffmpeg.mp4)
+set_tests_properties(cli.movie_without_ffmpeg PROPERTIES ENVIRONMENT "PATH=/nonexistent")
+set_tests_properties(cli.movie_baseline_layout cli.movie_one_series cli.movie_unknown_series
+                     cli.movie_without_ffmpeg PROPERTIES FIXTURES_REQUIRED demo_frames)
