@@ -555,7 +555,22 @@ namespace app
         solver::io::AtomicFile::write(out / "biomarkers.json",
                                       biomarkers.dump(2) + "\n");
         write_wall_csv(trace, wall, out / "wall_traces.csv");
-        write_report(biomarkers, out);
+        // The output frame closest to end systole, for report.md.
+        std::string end_systole_frame;
+        if (coupling.frames && !series.empty())
+          {
+            const double end_systole =
+              biomarkers["tissue"]["end_systole_s"].get<double>();
+            std::size_t closest = 0;
+            for (std::size_t k = 0; k < series.size(); ++k)
+              if (std::abs(series[k].first - end_systole) <
+                  std::abs(series[closest].first - end_systole))
+                closest = k;
+            char tag[16];
+            std::snprintf(tag, sizeof tag, "%04zu", closest);
+            end_systole_frame = tag;
+          }
+        write_report(biomarkers, out, end_systole_frame);
         if (parameters.plots.enabled && trace.size() > 1)
           {
             HeartloopParameters plotted = parameters;

@@ -111,7 +111,9 @@ namespace app
   }
 
   void
-  write_report(const nlohmann::ordered_json &biomarkers, const fs::path &folder)
+  write_report(const nlohmann::ordered_json &biomarkers,
+               const fs::path               &folder,
+               const std::string            &end_systole_frame)
   {
     // Paper Table 1 (tab:EM_comparison): literature values and the paper's
     // own baseline result.
@@ -182,8 +184,20 @@ namespace app
         md << line;
       }
     md << "\n![PV loops](plots/pv_loop.png)\n\n"
-       << "![Pressures](plots/pressures.png) ![Volumes](plots/volumes.png)\n\n"
-       << "Frames: `images/`; fields: `electromechanics.pvd` (ParaView); "
+       << "![Pressures](plots/pressures.png) ![Volumes](plots/volumes.png)\n\n";
+    if (!end_systole_frame.empty())
+      {
+        md << "At end systole (frame " << end_systole_frame << "):\n\n";
+        for (const char *field :
+             {"calcium", "displacement", "S_ff", "fibers", "pv_loop"})
+          if (fs::exists(
+                folder / "images" /
+                (std::string(field) + "_" + end_systole_frame + ".png")))
+            md << "![" << field << "](images/" << field << "_"
+               << end_systole_frame << ".png) ";
+        md << "\n\n";
+      }
+    md << "Frames: `images/`; fields: `electromechanics.pvd` (ParaView); "
           "traces: `traces.csv`, `wall_traces.csv`.\n";
     solver::io::AtomicFile::write(folder / "report.md", md.str());
   }

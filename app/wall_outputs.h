@@ -42,8 +42,10 @@ namespace app
                  const std::filesystem::path                 &file);
 
   /// report.md: the paper's Table 1 (literature and the paper's simulation)
-  /// beside this run's values, and links to the plots and frames.
+  /// beside this run's values, links to the plots and, with
+  /// @p end_systole_frame ("0019"), to that frame's pictures.
   void
   write_report(const nlohmann::ordered_json &biomarkers,
-               const std::filesystem::path  &folder);
+               const std::filesystem::path  &folder,
+               const std::string            &end_systole_frame = "");
 } // namespace app
