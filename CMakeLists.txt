@@ -218,6 +218,8 @@ add_library(heartloop_app STATIC
   app/niederer_command.cc
   app/params_command.cc
   app/render_command.cc
+  app/run_folder.cc
+  app/saved_state.cc
   app/run_command.cc
   app/scene_loading.cc
   app/signal_flag.cc

@@ -126,6 +126,32 @@ namespace app
   }
 
   render::Figure
+  pv_loop_frame_figure(const CirculationTrace             &trace,
+                       const std::size_t                   now,
+                       const solver::core::TimeParameters &time,
+                       const PlotParameters               &style,
+                       const std::string                  &when)
+  {
+    CirculationTrace so_far;
+    so_far.time.assign(trace.time.begin(), trace.time.begin() + now + 1);
+    so_far.states.assign(trace.states.begin(), trace.states.begin() + now + 1);
+    so_far.pressures.assign(trace.pressures.begin(),
+                            trace.pressures.begin() + now + 1);
+    so_far.flows.assign(trace.flows.begin(), trace.flows.begin() + now + 1);
+    render::Figure figure = pv_loop_figure(so_far, time, style);
+    figure.title += ", " + when;
+    figure.markers.push_back({trace.states[now][CirculationState::V_LV],
+                              trace.pressures[now].p_LV,
+                              palette::orange,
+                              9.0f});
+    figure.markers.push_back({trace.states[now][CirculationState::V_RV],
+                              trace.pressures[now].p_RV,
+                              palette::sky_blue,
+                              9.0f});
+    return figure;
+  }
+
+  render::Figure
   pressures_figure(const CirculationTrace             &trace,
                    const solver::core::TimeParameters &time,
                    const PlotParameters               &style)

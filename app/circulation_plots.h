@@ -15,6 +15,15 @@ namespace app
                  const solver::core::TimeParameters          &time,
                  const PlotParameters                        &style);
 
+  /// The PV-loop frame of a run's output at sample @p now: the loops of
+  /// samples 0..now with markers at sample now; the title ends in @p when.
+  render::Figure
+  pv_loop_frame_figure(const solver::circulation::CirculationTrace &trace,
+                       std::size_t                                  now,
+                       const solver::core::TimeParameters          &time,
+                       const PlotParameters                        &style,
+                       const std::string                           &when);
+
   /// p_LA, p_LV, p_RA, p_RV and the systemic and pulmonary arterial
   /// pressures over the plot's time window.
   render::Figure

@@ -7,6 +7,7 @@
 #include "app/exit_codes.h"
 #include "app/field_frames.h"
 #include "app/limit_cycle_run.h"
+#include "app/saved_state.h"
 #include "app/signal_flag.h"
 #include "app/wall_outputs.h"
 #include "render/backends/figure_renderer.h"
@@ -395,20 +396,10 @@ namespace app
     // The PV loops so far with a marker at the current state.
     const auto write_pv_frame = [&](const std::string &tag,
                                     const std::string &when) {
-      render::Figure figure =
-        pv_loop_figure(trace, coupled_time, parameters.plots);
-      figure.title += ", " + when;
-      const std::size_t now = trace.size() - 1;
-      figure.markers.push_back({trace.states[now][CirculationState::V_LV],
-                                trace.pressures[now].p_LV,
-                                render::palette::orange,
-                                9.0f});
-      figure.markers.push_back({trace.states[now][CirculationState::V_RV],
-                                trace.pressures[now].p_RV,
-                                render::palette::sky_blue,
-                                9.0f});
-      render::write_png(out / "images" / ("pv_loop_" + tag + ".png"),
-                        plotter->render(figure));
+      render::write_png(
+        out / "images" / ("pv_loop_" + tag + ".png"),
+        plotter->render(pv_loop_frame_figure(
+          trace, trace.size() - 1, coupled_time, parameters.plots, when)));
     };
     std::vector<std::pair<double, std::string>> series;
     unsigned                                    frame  = 0;
@@ -420,28 +411,29 @@ namespace app
       series.emplace_back(model->time(), name);
       std::snprintf(name, sizeof name, "vtu/ep_%04u.vtu", frame);
       model->electrophysiology().write_vtu((out / name).string());
-      if (coupling.frames)
-        {
-          char tag[16], when[48];
-          std::snprintf(tag, sizeof tag, "%04u", frame);
-          std::snprintf(when, sizeof when, "t = %.0f ms", 1e3 * model->time());
-          write_mechanics_frames(mechanics_mesh,
-                                 model->mechanics(),
-                                 parameters,
-                                 renderer.get(),
-                                 out / "images",
-                                 tag,
-                                 when,
-                                 &fibers);
-          write_ep_frames(coupling.ep_refinements > 0 ? ep_mesh
+      // The saved state's surfaces (what heartloop render and replay draw),
+      // and the frames drawn from exactly those numbers.
+      const auto mechanics_surface =
+        gather_mechanics_surface(mechanics_mesh, model->mechanics(), &fibers);
+      const auto ep_surface =
+        gather_ep_surface(coupling.ep_refinements > 0 ? ep_mesh
                                                       : mechanics_mesh,
-                          model->electrophysiology(),
-                          parameters,
-                          renderer.get(),
-                          out / "images",
-                          frame);
-          if (is_root)
-            write_pv_frame(tag, when);
+                          model->electrophysiology());
+      if (is_root)
+        {
+          const SavedState state{frame,
+                                 model->time(),
+                                 1e-3 * model->electrophysiology().time(),
+                                 mechanics_surface,
+                                 ep_surface};
+          state.write(out);
+          if (coupling.frames)
+            {
+              state.write_frames(run_style(parameters),
+                                 *renderer,
+                                 out / "images");
+              write_pv_frame(state.tag(), state.when());
+            }
         }
       ++frame;
       output_wall_s += std::chrono::duration<double>(

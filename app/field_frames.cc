@@ -46,121 +46,167 @@ namespace app
     return state;
   }
 
-  namespace
+  FrameStyle
+  run_style(const HeartloopParameters &parameters)
   {
-    /// A point field of the gathered surface scaled by @p factor.
-    solver::geometry::BoundarySurface
-    scaled(solver::geometry::BoundarySurface surface,
-           const std::string                &field,
-           const double                      factor)
-    {
-      for (double &value : surface.point_fields.at(field))
-        value *= factor;
-      return surface;
-    }
-
-  } // namespace
-
-  void
-  write_ep_frames(
-    const dealii::parallel::distributed::Triangulation<3> &triangulation,
-    const MonodomainSolver                                &solver,
-    const HeartloopParameters                             &parameters,
-    render::SurfaceRenderer                               *renderer,
-    const fs::path                                        &folder,
-    const unsigned                                         frame)
-  {
-    const auto surface =
-      solver::geometry::BoundarySurface::gather(triangulation,
-                                                &solver.dof_handler(),
-                                                {{"V", &solver.potential()},
-                                                 {"Ca_i", &solver.calcium()}});
-    if (renderer == nullptr)
-      return;
-    char number[16];
-    std::snprintf(number, sizeof number, "%04u", frame);
-    char title[96];
-    std::snprintf(title, sizeof title, "t = %.1f ms", solver.time());
-    render::View3D view =
-      biventricle_view(render::CameraPreset::anterior,
-                       parameters.plots.width,
-                       parameters.plots.height,
-                       std::string("Transmembrane potential, ") + title);
-    view.scalar_min = -90.0f;
-    view.scalar_max = 40.0f;
-    render::write_png(
-      folder / (std::string("potential_") + number + ".png"),
-      renderer->render(
-        scalar_surface(surface, "V", "Transmembrane potential", "mV"), view));
-    view.title      = std::string("Intracellular calcium, ") + title;
-    view.scalar_min = 0.0f;
-    view.scalar_max = 1.2f;
-    render::write_png(
-      folder / (std::string("calcium_") + number + ".png"),
-      renderer->render(
-        scalar_surface(scaled(surface, "Ca_i", 1e3), "Ca_i", "Ca_i", "uM"),
-        view));
+    FrameStyle style;
+    style.width  = parameters.plots.width;
+    style.height = parameters.plots.height;
+    return style;
   }
 
-  void
-  write_mechanics_frames(
+  const std::vector<std::string> &
+  ep_frame_fields()
+  {
+    static const std::vector<std::string> fields = {"potential", "calcium"};
+    return fields;
+  }
+
+  const std::vector<std::string> &
+  mechanics_frame_fields()
+  {
+    static const std::vector<std::string> fields = {
+      "displacement", "S_ff", "S_ss", "S_nn", "fibers"};
+    return fields;
+  }
+
+  solver::geometry::BoundarySurface
+  gather_ep_surface(
+    const dealii::parallel::distributed::Triangulation<3> &triangulation,
+    const MonodomainSolver                                &solver)
+  {
+    return solver::geometry::BoundarySurface::gather(
+      triangulation,
+      &solver.dof_handler(),
+      {{"V", &solver.potential()}, {"Ca_i", &solver.calcium()}});
+  }
+
+  solver::geometry::BoundarySurface
+  gather_mechanics_surface(
     const dealii::parallel::distributed::Triangulation<3> &triangulation,
     const MechanicsSolver                                 &solver,
-    const HeartloopParameters                             &parameters,
-    render::SurfaceRenderer                               *renderer,
-    const fs::path                                        &folder,
-    const std::string                                     &tag,
-    const std::string                                     &when,
     const solver::fibers::FiberField                      *fibers)
   {
     const solver::mechanics::NodalFields      nodal(solver, fibers);
     std::vector<solver::geometry::NodalField> fields;
     for (const auto &[name, values] : nodal.fields())
       fields.push_back({name, &values});
-    solver::geometry::BoundarySurface surface =
-      solver::geometry::BoundarySurface::gather(triangulation,
-                                                &nodal.dof_handler(),
-                                                fields);
-    if (renderer == nullptr)
-      return;
-    for (double &value : surface.point_fields.at("|d|"))
-      value *= picture_scale;
-    for (const char *stress : {"S_ff", "S_ss", "S_nn", "T_a"})
-      for (double &value : surface.point_fields.at(stress))
-        value *= 1e-3;
+    return solver::geometry::BoundarySurface::gather(triangulation,
+                                                     &nodal.dof_handler(),
+                                                     fields);
+  }
+
+  namespace
+  {
+    /// The view of @p style; @p mesh for the slice's plane.
+    render::View3D
+    styled_view(const FrameStyle          &style,
+                const render::SurfaceMesh &mesh,
+                const std::string         &title)
+    {
+      render::View3D view =
+        biventricle_view(style.slice ? render::CameraPreset::basal
+                                     : style.camera,
+                         style.width,
+                         style.height,
+                         title);
+      if (!style.slice && style.camera == render::CameraPreset::custom)
+        view.camera = style.custom_camera;
+      if (style.slice)
+        view.clip = render::mid_ventricular_slice(mesh, view.camera);
+      return view;
+    }
+
+    /// The field's colormap and range unless the style replaces them.
+    void
+    colour(render::View3D            &view,
+           const FrameStyle          &style,
+           const render::ColormapKind colormap,
+           const std::optional<float> low  = {},
+           const std::optional<float> high = {})
+    {
+      view.colormap   = style.colormap.value_or(colormap);
+      view.scalar_min = style.range ? (*style.range)[0] : low;
+      view.scalar_max = style.range ? (*style.range)[1] : high;
+    }
+  } // namespace
+
+  render::Image
+  render_ep_frame(const solver::geometry::BoundarySurface &surface,
+                  const std::string                       &field,
+                  const double                             time_ms,
+                  const FrameStyle                        &style,
+                  render::SurfaceRenderer                 &renderer)
+  {
+    char when[48];
+    std::snprintf(when, sizeof when, "t = %.1f ms", time_ms);
+    if (field == "potential")
+      {
+        const render::SurfaceMesh mesh =
+          scalar_surface(surface, "V", "Transmembrane potential", "mV");
+        render::View3D view =
+          styled_view(style,
+                      mesh,
+                      std::string("Transmembrane potential, ") + when);
+        colour(view, style, render::ColormapKind::sequential, -90.0f, 40.0f);
+        return renderer.render(mesh, view);
+      }
+    if (field != "calcium")
+      throw std::invalid_argument("no EP frame of '" + field + "'");
+    solver::geometry::BoundarySurface in_uM = surface;
+    for (double &value : in_uM.point_fields.at("Ca_i"))
+      value *= 1e3;
+    const render::SurfaceMesh mesh =
+      scalar_surface(in_uM, "Ca_i", "Ca_i", "uM");
+    render::View3D view =
+      styled_view(style, mesh, std::string("Intracellular calcium, ") + when);
+    colour(view, style, render::ColormapKind::sequential, 0.0f, 1.2f);
+    return renderer.render(mesh, view);
+  }
+
+  render::Image
+  render_mechanics_frame(const solver::geometry::BoundarySurface &surface,
+                         const std::string                       &field,
+                         const std::string                       &when,
+                         const FrameStyle                        &style,
+                         render::SurfaceRenderer                 &renderer)
+  {
+    const auto              &d_x = surface.point_fields.at("d_x");
+    const auto              &d_y = surface.point_fields.at("d_y");
+    const auto              &d_z = surface.point_fields.at("d_z");
     render::PointVectorField warp{"displacement", {}};
     for (std::size_t i = 0; i < surface.points.size(); ++i)
-      warp.values.push_back(
-        {{static_cast<float>(picture_scale * surface.point_fields["d_x"][i]),
-          static_cast<float>(picture_scale * surface.point_fields["d_y"][i]),
-          static_cast<float>(picture_scale * surface.point_fields["d_z"][i])}});
-
-    render::View3D view = biventricle_view(render::CameraPreset::anterior,
-                                           parameters.plots.width,
-                                           parameters.plots.height,
-                                           "");
-    const auto     draw = [&](const std::string         &field,
-                          const std::string         &label,
-                          const std::string         &unit,
-                          const render::ColormapKind colormap,
-                          const std::string         &file) {
-      render::SurfaceMesh mesh = scalar_surface(surface, field, label, unit);
+      warp.values.push_back({{static_cast<float>(picture_scale * d_x[i]),
+                              static_cast<float>(picture_scale * d_y[i]),
+                              static_cast<float>(picture_scale * d_z[i])}});
+    const auto scalar_frame = [&](const std::string         &name,
+                                  const double               factor,
+                                  const std::string         &label,
+                                  const std::string         &unit,
+                                  const render::ColormapKind colormap) {
+      solver::geometry::BoundarySurface scaled;
+      scaled.points             = surface.points;
+      scaled.quads              = surface.quads;
+      scaled.point_fields[name] = surface.point_fields.at(name);
+      for (double &value : scaled.point_fields[name])
+        value *= factor;
+      render::SurfaceMesh mesh = scalar_surface(scaled, name, label, unit);
       mesh.warp                = warp;
-      view.colormap            = colormap;
-      view.title               = label + ", " + when;
-      render::write_png(folder / (file + "_" + tag + ".png"),
-                        renderer->render(mesh, view));
+      render::View3D view      = styled_view(style, mesh, label + ", " + when);
+      colour(view, style, colormap);
+      return renderer.render(mesh, view);
     };
-    draw("|d|",
-         "Displacement magnitude (warped)",
-         "mm",
-         render::ColormapKind::sequential,
-         "displacement");
-    draw("S_ff", "S_ff", "kPa", render::ColormapKind::diverging, "S_ff");
-    draw("S_ss", "S_ss", "kPa", render::ColormapKind::diverging, "S_ss");
-    draw("S_nn", "S_nn", "kPa", render::ColormapKind::diverging, "S_nn");
-    if (!fibers)
-      return;
+    if (field == "displacement")
+      return scalar_frame("|d|",
+                          picture_scale,
+                          "Displacement magnitude (warped)",
+                          "mm",
+                          render::ColormapKind::sequential);
+    if (field == "S_ff" || field == "S_ss" || field == "S_nn")
+      return scalar_frame(
+        field, 1e-3, field, "kPa", render::ColormapKind::diverging);
+    if (field != "fibers")
+      throw std::invalid_argument("no mechanics frame of '" + field + "'");
 
     // Fibers on the warped epicardium: every k-th node, at x = X + d, along
     // F f0, coloured by the helix angle of f0.
@@ -192,10 +238,60 @@ namespace app
         }
     render::SurfaceMesh mesh = tagged_surface(surface);
     mesh.warp                = warp;
-    view.colouring           = render::View3D::Colouring::uniform;
-    view.title               = "Fibers F f0 (warped epicardium), " + when;
-    render::write_png(folder / ("fibers_" + tag + ".png"),
-                      renderer->render(mesh, view, &glyphs));
+    render::View3D view =
+      styled_view(style, mesh, "Fibers F f0 (warped epicardium), " + when);
+    view.colouring = render::View3D::Colouring::uniform;
+    if (style.colormap)
+      view.glyph_colormap = *style.colormap;
+    return renderer.render(mesh, view, &glyphs);
+  }
+
+  void
+  write_ep_frames(
+    const dealii::parallel::distributed::Triangulation<3> &triangulation,
+    const MonodomainSolver                                &solver,
+    const HeartloopParameters                             &parameters,
+    render::SurfaceRenderer                               *renderer,
+    const fs::path                                        &folder,
+    const unsigned                                         frame)
+  {
+    const auto surface = gather_ep_surface(triangulation, solver);
+    if (renderer == nullptr)
+      return;
+    char number[16];
+    std::snprintf(number, sizeof number, "%04u", frame);
+    for (const std::string &field : ep_frame_fields())
+      render::write_png(folder / (field + "_" + number + ".png"),
+                        render_ep_frame(surface,
+                                        field,
+                                        solver.time(),
+                                        run_style(parameters),
+                                        *renderer));
+  }
+
+  void
+  write_mechanics_frames(
+    const dealii::parallel::distributed::Triangulation<3> &triangulation,
+    const MechanicsSolver                                 &solver,
+    const HeartloopParameters                             &parameters,
+    render::SurfaceRenderer                               *renderer,
+    const fs::path                                        &folder,
+    const std::string                                     &tag,
+    const std::string                                     &when,
+    const solver::fibers::FiberField                      *fibers)
+  {
+    const auto surface =
+      gather_mechanics_surface(triangulation, solver, fibers);
+    if (renderer == nullptr)
+      return;
+    for (const std::string &field : mechanics_frame_fields())
+      if (field != "fibers" || fibers)
+        render::write_png(folder / (field + "_" + tag + ".png"),
+                          render_mechanics_frame(surface,
+                                                 field,
+                                                 when,
+                                                 run_style(parameters),
+                                                 *renderer));
   }
 
 } // namespace app

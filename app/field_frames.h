@@ -7,12 +7,16 @@
 #include "solver/ep/monodomain_solver.h"
 #include "solver/ep/ttp06_cell.h"
 #include "solver/fibers/fiber_field.h"
+#include "solver/geometry/boundary_surface.h"
 #include "solver/mechanics/mechanics_solver.h"
 
 #include <deal.II/distributed/tria.h>
 
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace app
 {
@@ -20,6 +24,73 @@ namespace app
   /// single cell), computed or loaded from the cache on rank 0, broadcast.
   solver::ep::Ttp06State
   prepaced_cell(const HeartloopParameters &parameters, MPI_Comm comm);
+
+  /**
+   * How frames of a saved state are drawn. A run draws with run_style();
+   * heartloop render and replay draw the saved surfaces with the same
+   * functions, so the run's style gives the run's pixels.
+   */
+  struct FrameStyle
+  {
+    unsigned             width  = 1000; ///< [px]
+    unsigned             height = 800;  ///< [px]
+    render::CameraPreset camera = render::CameraPreset::anterior;
+    /// A custom camera (replay's orbit); used when camera is custom.
+    render::Camera custom_camera;
+    /// Cut at mid height and look from the base (overrides camera).
+    bool slice = false;
+    /// Replaces the field's own colormap (sequential for magnitudes,
+    /// diverging for stresses).
+    std::optional<render::ColormapKind> colormap;
+    /// Replaces the field's own colour range (in the frame's unit).
+    std::optional<std::array<float, 2>> range;
+  };
+
+  /// The style of the frames a run writes: its plots/width and height.
+  FrameStyle
+  run_style(const HeartloopParameters &parameters);
+
+  /// The fields of frames on the EP surface and on the mechanics surface
+  /// (the file name prefixes of images/NAME_NNNN.png).
+  const std::vector<std::string> &
+  ep_frame_fields();
+  const std::vector<std::string> &
+  mechanics_frame_fields();
+
+  /// The outer surface of the EP mesh with V and Ca_i [mM], on rank 0.
+  /// Collective.
+  solver::geometry::BoundarySurface
+  gather_ep_surface(
+    const dealii::parallel::distributed::Triangulation<3> &triangulation,
+    const solver::ep::MonodomainSolver                    &solver);
+
+  /// The outer surface of the mechanics mesh with the NodalFields (d, |d|,
+  /// J, T_a, S_ff, S_ss, S_nn; with @p fibers F f0 and the helix angle), on
+  /// rank 0. Collective.
+  solver::geometry::BoundarySurface
+  gather_mechanics_surface(
+    const dealii::parallel::distributed::Triangulation<3> &triangulation,
+    const solver::mechanics::MechanicsSolver              &solver,
+    const solver::fibers::FiberField                      *fibers);
+
+  /// Frame @p field (of ep_frame_fields()) of an EP surface at @p time_ms.
+  render::Image
+  render_ep_frame(const solver::geometry::BoundarySurface &surface,
+                  const std::string                       &field,
+                  double                                   time_ms,
+                  const FrameStyle                        &style,
+                  render::SurfaceRenderer                 &renderer);
+
+  /// Frame @p field (of mechanics_frame_fields()) of a mechanics surface:
+  /// |d| on the warped surface, S_ff, S_ss, S_nn [kPa], or the current
+  /// fiber direction F f0 on the warped epicardium coloured by the helix
+  /// angle of f0; the title ends in @p when.
+  render::Image
+  render_mechanics_frame(const solver::geometry::BoundarySurface &surface,
+                         const std::string                       &field,
+                         const std::string                       &when,
+                         const FrameStyle                        &style,
+                         render::SurfaceRenderer                 &renderer);
 
   /// potential_NNNN.png and calcium_NNNN.png of the EP state into @p folder
   /// (collective: the surface is gathered; rank 0 renders, @p renderer null
@@ -33,11 +104,9 @@ namespace app
     const std::filesystem::path                           &folder,
     unsigned                                               frame);
 
-  /// displacement_TAG.png (|d| on the warped surface) and S_ff, S_ss, S_nn
-  /// (diverging colormap, kPa) of the mechanics state; with @p fibers also
-  /// fibers_TAG.png (the current fiber direction F f0 on the warped
-  /// epicardium, coloured by the helix angle of f0); titles end in @p when.
-  /// Collective like write_ep_frames().
+  /// displacement_TAG.png, S_ff, S_ss, S_nn and, with @p fibers, fibers_TAG.png
+  /// of the mechanics state; titles end in @p when. Collective like
+  /// write_ep_frames().
   void
   write_mechanics_frames(
     const dealii::parallel::distributed::Triangulation<3> &triangulation,

@@ -3,38 +3,59 @@
 
 #include "app/exit_codes.h"
 
+#include "app/run_folder.h"
+#include "render/backends/figure_renderer.h"
 #include "render/backends/png_file.h"
 #include "render/scene3d/surface_renderer.h"
 #include "solver/io/vtu_surface_reader.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <sstream>
+#include <tuple>
 
 namespace app
 {
   CLI::App *
   add_render_command(CLI::App &app, RenderOptions &options)
   {
-    CLI::App *command =
-      app.add_subcommand("render",
-                         "Render a frame from a saved VTU (any of heartloop's, "
-                         "or another code's hexahedra, tetrahedra or "
-                         "surfaces): its outer surface coloured by a point "
-                         "field, lit, with a colour bar.");
-    command->add_option("VTU", options.vtu_file, "the .vtu file")->required();
+    CLI::App *command = app.add_subcommand(
+      "render",
+      "Render frames again. RUN_DIR (a coupled run's folder): the run's "
+      "frames from its saved states (vtu/*_surface_NNNN.vtu, traces.csv), "
+      "identical to images/ with the run's settings, into "
+      "RUN_DIR/rendered/FIELD_NNNN.png. FILE.vtu (any of heartloop's, or "
+      "another code's hexahedra, tetrahedra or surfaces): its outer surface "
+      "coloured by a point field, lit, with a colour bar.");
+    command
+      ->add_option("VTU_OR_RUN_DIR", options.vtu_file, "a .vtu file or RUN_DIR")
+      ->required();
     command->add_option(
       "--field",
       options.field,
-      "point array to colour by (default: none, a grey surface)");
+      "VTU: point array to colour by (default: none, a grey surface); "
+      "RUN_DIR: potential, calcium, displacement, S_ff, S_ss, S_nn, fibers "
+      "or pv_loop (default: all)");
+    command->add_option("--frames",
+                        options.frames,
+                        "RUN_DIR: saved states N or A-B (default: all)");
+    command->add_option("--size",
+                        options.size,
+                        "WxH [px] (default: the run's plots/width and height; "
+                        "VTU: --width x --height)");
     command->add_option("--component",
                         options.component,
                         "component of a vector array (default 0)");
-    command->add_option("--view", options.view, "camera preset")
+    command->add_option("--camera,--view", options.view, "camera preset")
       ->check(CLI::IsMember({"anterior", "posterior", "basal", "apical"}));
     command
       ->add_option("--colormap",
                    options.colormap,
-                   "sequential (magnitudes) or diverging (signed fields)")
+                   "sequential (magnitudes) or diverging (signed fields); "
+                   "default: VTU sequential, RUN_DIR the field's own")
       ->check(CLI::IsMember({"sequential", "diverging"}));
     command
       ->add_option("--range",
@@ -56,13 +77,172 @@ namespace app
       ->check(CLI::Range(64u, 8000u));
     command->add_option("--out",
                         options.output,
-                        "PNG to write (default frame.png)");
+                        "VTU: PNG to write (default frame.png); RUN_DIR: "
+                        "folder (default RUN_DIR/rendered)");
     return command;
+  }
+
+  namespace
+  {
+    /// "WxH" -> {W, H}, each in [64, 8000]; throws naming --size.
+    std::pair<unsigned, unsigned>
+    parse_size(const std::string &size)
+    {
+      unsigned           width = 0, height = 0;
+      char               x = 0;
+      std::string        rest;
+      std::istringstream in(size);
+      if (!(in >> width >> x >> height) || (x != 'x' && x != 'X') ||
+          (in >> rest) || width < 64 || width > 8000 || height < 64 ||
+          height > 8000)
+        throw std::runtime_error("--size " + size +
+                                 ": expected WxH, each 64 to 8000 px");
+      return {width, height};
+    }
+
+    /// "N" or "A-B" of [0, n) -> the first and last state; empty: all.
+    std::pair<unsigned, unsigned>
+    parse_frames(const std::string &frames, const unsigned n)
+    {
+      if (frames.empty())
+        return {0, n - 1};
+      unsigned           first = 0, last = 0;
+      char               dash = 0;
+      std::string        rest;
+      std::istringstream in(frames);
+      bool               ok = static_cast<bool>(in >> first);
+      last                  = first;
+      if (ok && in >> dash)
+        ok = dash == '-' && (in >> last) && !(in >> rest);
+      if (!ok || first > last || last >= n)
+        throw std::runtime_error("--frames " + frames +
+                                 ": expected N or A-B within the run's " +
+                                 std::to_string(n) + " saved states (0-" +
+                                 std::to_string(n - 1) + ")");
+      return {first, last};
+    }
+
+    const std::map<std::string, render::CameraPreset> &
+    camera_presets()
+    {
+      static const std::map<std::string, render::CameraPreset> presets = {
+        {"anterior", render::CameraPreset::anterior},
+        {"posterior", render::CameraPreset::posterior},
+        {"basal", render::CameraPreset::basal},
+        {"apical", render::CameraPreset::apical}};
+      return presets;
+    }
+  } // namespace
+
+  int
+  render_run_frames(const RenderOptions &options)
+  {
+    namespace fs = std::filesystem;
+    std::optional<RunFolder>      run;
+    std::vector<std::string>      fields;
+    FrameStyle                    style;
+    std::pair<unsigned, unsigned> frames;
+    fs::path                      out;
+    try
+      {
+        run.emplace(options.vtu_file);
+        style = run_style(run->parameters());
+        if (!options.size.empty())
+          std::tie(style.width, style.height) = parse_size(options.size);
+        style.camera = camera_presets().at(options.view);
+        style.slice  = options.slice;
+        if (!options.colormap.empty())
+          style.colormap = options.colormap == "diverging"
+                             ? render::ColormapKind::diverging
+                             : render::ColormapKind::sequential;
+        if (options.range.size() == 2)
+          style.range =
+            std::array<float, 2>{{static_cast<float>(options.range[0]),
+                                  static_cast<float>(options.range[1])}};
+        fields = SavedState::fields();
+        fields.push_back("pv_loop");
+        if (!options.field.empty())
+          {
+            if (std::find(fields.begin(), fields.end(), options.field) ==
+                fields.end())
+              {
+                std::string known;
+                for (const auto &field : fields)
+                  known += (known.empty() ? "" : ", ") + field;
+                throw std::runtime_error("--field " + options.field +
+                                         ": not a frame of a run (" + known +
+                                         ")");
+              }
+            fields = {options.field};
+          }
+        if (std::find(fields.begin(), fields.end(), "pv_loop") !=
+              fields.end() &&
+            !run->has_trace())
+          {
+            if (!options.field.empty())
+              throw std::runtime_error(
+                (run->folder() / "traces.csv").string() +
+                ": missing (written at the end of the run): no pv_loop");
+            fields.pop_back();
+          }
+        frames = parse_frames(options.frames, run->n_states());
+        out    = options.output.empty() ? run->folder() / "rendered"
+                                        : fs::path(options.output);
+      }
+    catch (const std::exception &error)
+      {
+        std::cerr << "heartloop: error: " << error.what() << '\n';
+        return bad_input;
+      }
+
+    try
+      {
+        fs::create_directories(out);
+        const float             font_size = run->parameters().plots.font_size;
+        render::SurfaceRenderer renderer(font_size);
+        render::FigureRenderer  plotter(font_size);
+        for (unsigned frame = frames.first; frame <= frames.second; ++frame)
+          {
+            const SavedState state = run->state(frame);
+            for (const std::string &field : fields)
+              {
+                const fs::path file =
+                  out / (field + "_" + state.tag() + ".png");
+                if (field == "pv_loop")
+                  {
+                    render::Figure figure = run->pv_loop_frame(state);
+                    figure.width          = style.width;
+                    figure.height         = style.height;
+                    render::write_png(file, plotter.render(figure));
+                  }
+                else if (field != "fibers" ||
+                         state.mechanics.point_fields.count("f_x"))
+                  render::write_png(file, state.render(field, style, renderer));
+              }
+          }
+      }
+    catch (const std::exception &error)
+      {
+        std::cerr << "heartloop: run failed: " << error.what() << '\n';
+        return run_failure;
+      }
+    std::cout << out.string() << '\n';
+    return success;
   }
 
   int
   render_frame(const RenderOptions &options)
   {
+    if (std::filesystem::is_directory(options.vtu_file))
+      return render_run_frames(options);
+    if (!options.size.empty() || !options.frames.empty())
+      {
+        std::cerr << "heartloop: error: --size and --frames need a RUN_DIR; "
+                     "for a VTU use --width and --height\n";
+        return bad_input;
+      }
+    const std::string output =
+      options.output.empty() ? "frame.png" : options.output;
     solver::io::TriangleSurface surface;
     try
       {
@@ -104,13 +284,8 @@ namespace app
         view.width  = options.width;
         view.height = options.height;
         view.title  = options.title.empty() ? options.field : options.title;
-        const std::map<std::string, render::CameraPreset> presets = {
-          {"anterior", render::CameraPreset::anterior},
-          {"posterior", render::CameraPreset::posterior},
-          {"basal", render::CameraPreset::basal},
-          {"apical", render::CameraPreset::apical}};
         view.camera.preset = options.slice ? render::CameraPreset::basal
-                                           : presets.at(options.view);
+                                           : camera_presets().at(options.view);
         view.colormap      = options.colormap == "diverging"
                                ? render::ColormapKind::diverging
                                : render::ColormapKind::sequential;
@@ -132,14 +307,14 @@ namespace app
         if (options.slice)
           view.clip = render::mid_ventricular_slice(mesh, view.camera);
         render::SurfaceRenderer renderer(18.0f);
-        render::write_png(options.output, renderer.render(mesh, view));
+        render::write_png(output, renderer.render(mesh, view));
       }
     catch (const std::exception &error)
       {
         std::cerr << "heartloop: run failed: " << error.what() << '\n';
         return run_failure;
       }
-    std::cout << options.output << '\n';
+    std::cout << output << '\n';
     return success;
   }
 } // namespace app

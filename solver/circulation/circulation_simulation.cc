@@ -1,6 +1,9 @@
 // Time loop of the all-0D circulation.
 #include "solver/circulation/circulation_simulation.h"
 
+#include "solver/core/input_error.h"
+
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -36,27 +39,108 @@ namespace solver::circulation
     return values;
   }
 
+  namespace
+  {
+    /// The shortest decimal form that reads back as the same double.
+    std::string
+    exact(const double value)
+    {
+      char buffer[32];
+      const auto [end, error] =
+        std::to_chars(buffer, buffer + sizeof buffer, value);
+      return std::string(buffer, error == std::errc() ? end : buffer);
+    }
+
+    const char *const derived_columns[] = {"p_LA [mmHg]",
+                                           "p_LV [mmHg]",
+                                           "p_RA [mmHg]",
+                                           "p_RV [mmHg]",
+                                           "Q_MV [mL/s]",
+                                           "Q_AV [mL/s]",
+                                           "Q_TV [mL/s]",
+                                           "Q_PV [mL/s]"};
+
+    std::vector<std::string>
+    csv_columns()
+    {
+      std::vector<std::string> columns{"time [s]"};
+      for (unsigned i = 0; i < CirculationState::n_components; ++i)
+        columns.push_back(std::string(CirculationState::name(i)) + " [" +
+                          std::string(CirculationState::unit(i)) + "]");
+      columns.insert(columns.end(),
+                     std::begin(derived_columns),
+                     std::end(derived_columns));
+      return columns;
+    }
+  } // namespace
+
   void
   CirculationTrace::write_csv(std::ostream &out, const unsigned interval) const
   {
-    out << "time [s]";
-    for (unsigned i = 0; i < CirculationState::n_components; ++i)
-      out << ',' << CirculationState::name(i) << " ["
-          << CirculationState::unit(i) << ']';
-    out << ",p_LA [mmHg],p_LV [mmHg],p_RA [mmHg],p_RV [mmHg]"
-        << ",Q_MV [mL/s],Q_AV [mL/s],Q_TV [mL/s],Q_PV [mL/s]\n";
-    out << std::setprecision(10);
+    const std::vector<std::string> columns = csv_columns();
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      out << (c ? "," : "") << columns[c];
+    out << '\n';
     for (std::size_t k = 0; k < size(); k += interval)
       {
-        out << time[k];
+        out << exact(time[k]);
         for (const double value : states[k].values)
-          out << ',' << value;
+          out << ',' << exact(value);
         const ChamberPressures &p = pressures[k];
         const ValveFlows       &q = flows[k];
-        out << ',' << p.p_LA << ',' << p.p_LV << ',' << p.p_RA << ',' << p.p_RV
-            << ',' << q.Q_MV << ',' << q.Q_AV << ',' << q.Q_TV << ',' << q.Q_PV
-            << '\n';
+        for (const double value :
+             {p.p_LA, p.p_LV, p.p_RA, p.p_RV, q.Q_MV, q.Q_AV, q.Q_TV, q.Q_PV})
+          out << ',' << exact(value);
+        out << '\n';
       }
+  }
+
+  CirculationTrace
+  CirculationTrace::read_csv(std::istream &in, const std::string &file)
+  {
+    const std::vector<std::string> columns = csv_columns();
+    std::string                    header;
+    std::getline(in, header);
+    std::string expected;
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      expected += (c ? "," : "") + columns[c];
+    if (header != expected)
+      throw core::InputError(file,
+                             1,
+                             "header",
+                             "not a heartloop trace (expected the columns " +
+                               expected + ")");
+    CirculationTrace trace;
+    std::string      line;
+    for (unsigned number = 2; std::getline(in, line); ++number)
+      {
+        std::vector<double> row;
+        const char         *begin = line.data();
+        const char         *end   = line.data() + line.size();
+        while (row.size() < columns.size())
+          {
+            double value             = 0;
+            const auto [next, error] = std::from_chars(begin, end, value);
+            const bool last          = row.size() + 1 == columns.size();
+            if (error != std::errc() ||
+                (last ? next != end : next == end || *next != ','))
+              throw core::InputError(file,
+                                     number,
+                                     columns[row.size()],
+                                     "not a number, or a wrong column count");
+            row.push_back(value);
+            begin = next + 1;
+          }
+        trace.time.push_back(row[0]);
+        CirculationState state;
+        for (unsigned i = 0; i < CirculationState::n_components; ++i)
+          state[i] = row[1 + i];
+        trace.states.push_back(state);
+        const double *rest = row.data() + 1 + CirculationState::n_components;
+        trace.pressures.push_back({rest[0], rest[1], rest[2], rest[3]});
+        trace.flows.push_back({rest[4], rest[5], rest[6], rest[7]});
+      }
+    return trace;
   }
 
   CirculationSimulation::CirculationSimulation(

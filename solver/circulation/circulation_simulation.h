@@ -36,9 +36,16 @@ namespace solver::circulation
 
     /// CSV with a header naming every column and its unit: time, the 12
     /// states, the four chamber pressures and the four valve flows; every
-    /// @p interval-th sample.
+    /// @p interval-th sample. Numbers in the shortest form that reads back
+    /// exactly (std::to_chars), so read_csv() returns the same doubles.
     void
     write_csv(std::ostream &out, unsigned interval) const;
+
+    /// A trace written by write_csv() (blood_volume stays empty: it is not a
+    /// column). Throws core::InputError naming @p file, the line and the
+    /// column of the first bad entry.
+    static CirculationTrace
+    read_csv(std::istream &in, const std::string &file);
   };
 
   /**

@@ -33,6 +33,13 @@ namespace solver::coupling
     /// N_sub: EP steps tau (electrophysiology/time step) per mechanics and
     /// circulation step Delta t = N_sub tau (paper: 500 us / 50 us = 10).
     unsigned substeps;
+
+    /// Delta t = N_sub tau [s] for the EP step @p tau [ms].
+    double
+    time_step(const double tau) const
+    {
+      return 1e-3 * substeps * tau;
+    }
     /// Mechano-electric feedback: the monodomain on the deformed
     /// configuration, J F^-1 D F^-T with F recovered from d^n after every
     /// mechanics step (paper eq. (2), Sec. 3.1). Reassembles the EP

@@ -27,8 +27,7 @@ namespace solver::coupling
     const ElectromechanicsSetup         &setup,
     const circulation::CirculationState &initial)
       : coupling_(setup.coupling)
-      , time_step_(1e-3 * setup.coupling.substeps *
-                   setup.electrophysiology.time_step)
+      , time_step_(setup.coupling.time_step(setup.electrophysiology.time_step))
       , reference_sl_(setup.activation.reference_sarcomere_length)
       , state_(initial)
   {

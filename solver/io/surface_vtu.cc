@@ -5,11 +5,13 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <unistd.h>
@@ -55,6 +57,13 @@ namespace solver::io
     };
     add_points(surface.point_scalars, 1);
     add_points(surface.point_vectors, 3);
+    if (surface.time)
+      {
+        vtkNew<vtkDoubleArray> time;
+        time->SetName("TimeValue");
+        time->InsertNextValue(*surface.time);
+        grid->GetFieldData()->AddArray(time);
+      }
 
     const std::string temporary =
       file.string() + ".tmp" + std::to_string(::getpid());
@@ -68,5 +77,64 @@ namespace solver::io
         throw std::runtime_error(file.string() + ": cannot write VTU");
       }
     std::filesystem::rename(temporary, file);
+  }
+
+  QuadSurface
+  read_surface_vtu(const std::filesystem::path &file)
+  {
+    const auto fail = [&](const std::string &what) {
+      throw std::runtime_error(file.string() + ": " + what);
+    };
+    if (!std::filesystem::is_regular_file(file))
+      fail("no such file");
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkUnstructuredGrid *grid = reader->GetOutput();
+    if (reader->GetErrorCode() != 0 || grid == nullptr ||
+        grid->GetPoints() == nullptr)
+      fail("not a readable VTU");
+
+    QuadSurface surface;
+    surface.points.resize(grid->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+      grid->GetPoint(i, surface.points[i].data());
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+      {
+        if (grid->GetCellType(c) != VTK_QUAD)
+          fail("cell " + std::to_string(c) + " is not a quadrilateral");
+        const vtkIdType *ids = nullptr;
+        vtkIdType        n   = 0;
+        grid->GetCellPoints(c, n, ids);
+        surface.quads.push_back({{static_cast<unsigned>(ids[0]),
+                                  static_cast<unsigned>(ids[1]),
+                                  static_cast<unsigned>(ids[2]),
+                                  static_cast<unsigned>(ids[3])}});
+      }
+    vtkCellData *cells = grid->GetCellData();
+    for (int a = 0; a < cells->GetNumberOfArrays(); ++a)
+      {
+        vtkDataArray *array  = cells->GetArray(a);
+        auto         &values = surface.cell_data[array->GetName()];
+        for (vtkIdType c = 0; c < array->GetNumberOfTuples(); ++c)
+          values.push_back(static_cast<int>(array->GetComponent(c, 0)));
+      }
+    vtkPointData *point_data = grid->GetPointData();
+    for (int a = 0; a < point_data->GetNumberOfArrays(); ++a)
+      {
+        vtkDataArray *array = point_data->GetArray(a);
+        const int     n     = array->GetNumberOfComponents();
+        if (n != 1 && n != 3)
+          fail(std::string("point array '") + array->GetName() + "' has " +
+               std::to_string(n) + " components (1 or 3 expected)");
+        auto &values = n == 1 ? surface.point_scalars[array->GetName()]
+                              : surface.point_vectors[array->GetName()];
+        for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+          for (int k = 0; k < n; ++k)
+            values.push_back(array->GetComponent(i, k));
+      }
+    if (vtkDataArray *time = grid->GetFieldData()->GetArray("TimeValue"))
+      surface.time = time->GetComponent(0, 0);
+    return surface;
   }
 } // namespace solver::io

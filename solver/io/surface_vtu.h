@@ -5,6 +5,7 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,18 @@ namespace solver::io
     /// x0 y0 z0 x1 ...): the key says which.
     std::map<std::string, std::vector<double>> point_scalars;
     std::map<std::string, std::vector<double>> point_vectors;
+    /// [s], stored as the field data "TimeValue" (ParaView shows it).
+    std::optional<double> time;
   };
 
   /// Throws std::runtime_error naming the file if it cannot be written.
   void
   write_surface_vtu(const std::filesystem::path &file,
                     const QuadSurface           &surface);
+
+  /// The inverse of write_surface_vtu(): the same numbers, exactly (doubles
+  /// are stored in binary). Throws std::runtime_error naming the file if it
+  /// is missing, unreadable or not a surface of quadrilaterals.
+  QuadSurface
+  read_surface_vtu(const std::filesystem::path &file);
 } // namespace solver::io

@@ -321,3 +321,27 @@ heartloop_cli_test(movie_without_ffmpeg EXIT 1 ONE_LINE
 set_tests_properties(cli.movie_without_ffmpeg PROPERTIES ENVIRONMENT "PATH=/nonexistent")
 set_tests_properties(cli.movie_baseline_layout cli.movie_one_series cli.movie_unknown_series
                      cli.movie_without_ffmpeg PROPERTIES FIXTURES_REQUIRED demo_frames)
+
+# heartloop render RUN_DIR: the run's frames again from its saved states,
+# byte for byte; other settings; bad input.
+add_test(NAME cli.render_run_frames_identical
+         COMMAND ${CMAKE_COMMAND} -DHEARTLOOP=$<TARGET_FILE:heartloop> -DRUN=${WORK}/demo
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frames.cmake)
+heartloop_cli_test(render_run_other_settings EXIT 0
+  ARGS render ${WORK}/demo --field S_ff --frames 1 --camera posterior --slice
+       --size 320x240 --colormap sequential --out ${WORK}/demo_rendered
+  STDOUT "demo_rendered\n$" PRESENT ${WORK}/demo_rendered/S_ff_0001.png)
+heartloop_cli_test(render_run_unknown_field EXIT 2 ONE_LINE
+  ARGS render ${WORK}/demo --field nope
+  STDERR "--field nope: not a frame of a run .potential, calcium, displacement, S_ff, S_ss, S_nn, fibers, pv_loop.")
+heartloop_cli_test(render_run_frames_out_of_range EXIT 2 ONE_LINE
+  ARGS render ${WORK}/demo --frames 1-7
+  STDERR "--frames 1-7: expected N or A-B within the run's 2 saved states .0-1.")
+heartloop_cli_test(render_run_bad_size EXIT 2 ONE_LINE
+  ARGS render ${WORK}/demo --size 800by600
+  STDERR "--size 800by600: expected WxH, each 64 to 8000 px")
+heartloop_cli_test(render_not_a_run EXIT 2 ONE_LINE
+  ARGS render ${DATA} STDERR "scene.resolved.prm: missing: not the folder of a heartloop run")
+set_tests_properties(cli.render_run_frames_identical cli.render_run_other_settings
+                     cli.render_run_unknown_field cli.render_run_frames_out_of_range
+                     cli.render_run_bad_size PROPERTIES FIXTURES_REQUIRED demo_frames)
