@@ -18,6 +18,7 @@ option(HEARTLOOP_WERROR "Treat warnings as errors" OFF)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib) # heartloop replay
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -47,6 +48,9 @@ function(heartloop_setup_plain_target target)
 endfunction()
 
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/app/version.h @ONLY)
+# The replay page, compiled in: the server reads no file to serve it.
+file(READ ${PROJECT_SOURCE_DIR}/assets/replay/index.html HEARTLOOP_REPLAY_PAGE)
+configure_file(app/replay_page.h.in ${PROJECT_BINARY_DIR}/app/replay_page.h @ONLY)
 
 # ---- solver -----------------------------------------------------------------
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
@@ -189,6 +193,7 @@ add_library(heartloop_render STATIC
   render/backends/figure_renderer.cc
   render/scene3d/colormap.cc
   render/backends/imgui_overlay.cc
+  render/backends/ui_canvas.cc
   render/scene3d/scene3d.cc
   render/scene3d/surface_renderer.cc)
 heartloop_setup_plain_target(heartloop_render)
@@ -218,6 +223,8 @@ add_library(heartloop_app STATIC
   app/niederer_command.cc
   app/params_command.cc
   app/render_command.cc
+  app/replay_command.cc
+  app/replay_session.cc
   app/run_folder.cc
   app/saved_state.cc
   app/run_command.cc
@@ -225,9 +232,11 @@ add_library(heartloop_app STATIC
   app/signal_flag.cc
   app/surface_figures.cc)
 heartloop_setup_dealii_target(heartloop_app)
+target_include_directories(heartloop_app PRIVATE /usr/include/imgui)
 target_link_libraries(heartloop_app
   heartloop_circulation heartloop_geometry heartloop_fibers heartloop_ep heartloop_mechanics heartloop_land2015
   heartloop_coupling heartloop_activation heartloop_analysis heartloop_wall_analysis heartloop_render CLI11::CLI11
+  PkgConfig::HTTPLIB
   nlohmann_json::nlohmann_json)
 
 add_executable(heartloop app/main.cc)

@@ -104,14 +104,16 @@ namespace app
                 const render::SurfaceMesh &mesh,
                 const std::string         &title)
     {
+      const bool custom = style.camera == render::CameraPreset::custom;
       render::View3D view =
-        biventricle_view(style.slice ? render::CameraPreset::basal
-                                     : style.camera,
+        biventricle_view(style.slice && !custom ? render::CameraPreset::basal
+                                                : style.camera,
                          style.width,
                          style.height,
                          title);
-      if (!style.slice && style.camera == render::CameraPreset::custom)
+      if (custom)
         view.camera = style.custom_camera;
+      view.supersampling = style.supersampling;
       if (style.slice)
         view.clip = render::mid_ventricular_slice(mesh, view.camera);
       return view;

@@ -37,8 +37,10 @@ namespace app
     render::CameraPreset camera = render::CameraPreset::anterior;
     /// A custom camera (replay's orbit); used when camera is custom.
     render::Camera custom_camera;
-    /// Cut at mid height and look from the base (overrides camera).
+    /// Cut at mid height; look from the base unless the camera is custom.
     bool slice = false;
+    /// Drawn at this many times the size and filtered down (View3D).
+    unsigned supersampling = 2;
     /// Replaces the field's own colormap (sequential for magnitudes,
     /// diverging for stresses).
     std::optional<render::ColormapKind> colormap;

@@ -11,6 +11,7 @@
 #include "app/niederer_command.h"
 #include "app/params_command.h"
 #include "app/render_command.h"
+#include "app/replay_command.h"
 #include "app/run_command.h"
 #include "app/study_command.h"
 #include "app/version.h"
@@ -45,6 +46,7 @@ main(int argc, char **argv)
   app::MechanicsOptions mechanics_options;
   app::StudyOptions     study_options;
   app::MovieOptions     movie_options;
+  app::ReplayOptions    replay_options;
   const CLI::App       *run    = app::add_run_command(cli, run_options);
   const CLI::App       *params = app::add_params_command(cli, params_options);
   const CLI::App *compare      = app::add_compare_command(cli, compare_options);
@@ -58,6 +60,7 @@ main(int argc, char **argv)
     app::add_mechanics_command(cli, mechanics_options);
   const CLI::App *study = app::add_study_command(cli, study_options);
   const CLI::App *movie = app::add_movie_command(cli, movie_options);
+  const CLI::App *replay = app::add_replay_command(cli, replay_options);
 
   // 2. Parse; a bad command line is bad input.
   try
@@ -125,5 +128,7 @@ main(int argc, char **argv)
     return app::compare(compare_options);
   if (movie->parsed())
     return app::make_movie(movie_options);
+  if (replay->parsed())
+    return app::replay(replay_options);
   return app::bad_input;
 }

@@ -15,6 +15,8 @@ packages=(
   libeigen3-dev libgmsh-dev gmsh      # geometry (3D modules)
   libcli11-dev nlohmann-json3-dev
   ffmpeg                              # heartloop movie (MP4 of the frames)
+  libcpp-httplib-dev                  # heartloop replay (the local web server)
+  chromium                            # the replay's browser test (headless)
   libgtest-dev libbenchmark-dev clang-format
 )
 

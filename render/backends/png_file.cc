@@ -58,4 +58,25 @@ namespace render
                        error.message() + ")");
       }
   }
+
+  std::vector<std::uint8_t>
+  encode_png(const Image &image)
+  {
+    png_image png;
+    std::memset(&png, 0, sizeof png);
+    png.version = PNG_IMAGE_VERSION;
+    png.width   = image.width;
+    png.height  = image.height;
+    png.format  = PNG_FORMAT_RGBA;
+    png_alloc_size_t size = 0;
+    if (!png_image_write_to_memory(
+          &png, nullptr, &size, 0, image.rgba.data(), 0, nullptr))
+      throw PngError(std::string("cannot encode PNG (") + png.message + ")");
+    std::vector<std::uint8_t> bytes(size);
+    if (!png_image_write_to_memory(
+          &png, bytes.data(), &size, 0, image.rgba.data(), 0, nullptr))
+      throw PngError(std::string("cannot encode PNG (") + png.message + ")");
+    bytes.resize(size);
+    return bytes;
+  }
 } // namespace render

@@ -4,7 +4,9 @@
 #include "render/core/image.h"
 
 #include <filesystem>
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 namespace render
 {
@@ -23,4 +25,9 @@ namespace render
   /// Throws PngError.
   void
   write_png(const std::filesystem::path &file, const Image &image);
+
+  /// @p image as the bytes of an RGBA8 PNG (for a web server). Throws
+  /// PngError.
+  std::vector<std::uint8_t>
+  encode_png(const Image &image);
 } // namespace render

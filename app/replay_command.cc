@@ -1,0 +1,436 @@
+// The replay server (cpp-httplib) and its scripted mode. All OpenGL work
+// happens on one render thread: OSMesa contexts belong to a thread, the
+// server's request threads hand it jobs.
+#include "app/replay_command.h"
+
+#include "app/exit_codes.h"
+#include "app/replay_session.h"
+#include "app/replay_page.h"
+#include "render/backends/png_file.h"
+#include "solver/core/input_error.h"
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <fstream>
+#include <functional>
+#include <future>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+namespace app
+{
+  namespace fs = std::filesystem;
+
+  CLI::App *
+  add_replay_command(CLI::App &app, ReplayOptions &options)
+  {
+    CLI::App *command = app.add_subcommand(
+      "replay",
+      "Interactive replay of a coupled run's saved states in the browser: a "
+      "local web server serves one page showing frames drawn on the server "
+      "(OSMesa) with a Dear ImGui interface (timeline with play/pause and "
+      "step, field, colour range and colormap, camera orbit/zoom/pan by "
+      "mouse, slice, the PV loop with the current state). With --script, the "
+      "same interface driven by a file of input events writes its frames "
+      "(for CI and reproducible figures).");
+    command->add_option("RUN_DIR", options.run_directory, "a coupled run's folder")
+      ->required();
+    command->add_option("--port",
+                        options.port,
+                        "TCP port (default 8080; 0: any free port, printed)")
+      ->check(CLI::Range(0u, 65535u));
+    command->add_option("--host",
+                        options.host,
+                        "address to listen on (default 127.0.0.1, this "
+                        "machine only; 0.0.0.0 exposes the run to the network)");
+    command->add_option("--size", options.size, "frame WxH [px] (default 800x600)");
+    command->add_option("--script",
+                        options.script,
+                        "EVENTS.json: {\"frames\": [{\"events\": [...], "
+                        "\"repeat\": n}, ...]}; one frame per entry (and "
+                        "repeat)");
+    command->add_option("--out", options.output, "folder of the script's frames");
+    return command;
+  }
+
+  namespace
+  {
+    /// Runs jobs one after another on a thread of its own.
+    class RenderThread
+    {
+    public:
+      RenderThread()
+          : thread_([this] { loop(); })
+      {}
+
+      ~RenderThread()
+      {
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          stopping_ = true;
+        }
+        wake_.notify_one();
+        thread_.join();
+      }
+
+      /// Runs @p job on the render thread and waits for it; rethrows.
+      template <typename Result>
+      Result
+      run(std::function<Result()> job)
+      {
+        std::packaged_task<Result()> task(std::move(job));
+        std::future<Result>          result = task.get_future();
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          jobs_.emplace_back([&task] { task(); });
+        }
+        wake_.notify_one();
+        return result.get();
+      }
+
+    private:
+      void
+      loop()
+      {
+        for (;;)
+          {
+            std::function<void()> job;
+            {
+              std::unique_lock<std::mutex> lock(mutex_);
+              wake_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
+              if (jobs_.empty())
+                return;
+              job = std::move(jobs_.front());
+              jobs_.pop_front();
+            }
+            job();
+          }
+      }
+
+      std::mutex                        mutex_;
+      std::condition_variable           wake_;
+      std::deque<std::function<void()>> jobs_;
+      bool                              stopping_ = false;
+      std::thread                       thread_;
+    };
+
+    std::pair<unsigned, unsigned>
+    parse_size(const std::string &size)
+    {
+      unsigned           width = 0, height = 0;
+      char               x     = 0;
+      std::string        rest;
+      std::istringstream in(size);
+      if (!(in >> width >> x >> height) || (x != 'x' && x != 'X') ||
+          (in >> rest) || width < 400 || width > 4000 || height < 300 ||
+          height > 4000)
+        throw std::runtime_error("--size " + size +
+                                 ": expected WxH, width 400 to 4000 and "
+                                 "height 300 to 4000 px");
+      return {width, height};
+    }
+
+    struct ScriptFrame
+    {
+      std::vector<render::InputEvent> events;
+      unsigned                        repeat = 1;
+    };
+
+    /// The script's frames; throws InputError naming the file, the line
+    /// (syntax errors) and the entry.
+    std::vector<ScriptFrame>
+    read_script(const fs::path &file)
+    {
+      using solver::core::InputError;
+      std::ifstream in(file);
+      if (!in)
+        throw InputError(file.string(), 0, "--script", "cannot read the file");
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+      nlohmann::json script;
+      try
+        {
+          script = nlohmann::json::parse(text);
+        }
+      catch (const nlohmann::json::parse_error &error)
+        {
+          const std::size_t end  = std::min(error.byte, text.size());
+          const unsigned    line = 1 + static_cast<unsigned>(std::count(
+                                      text.begin(), text.begin() + end, '\n'));
+          throw InputError(file.string(), line, "--script", "not valid JSON");
+        }
+      if (!script.is_object() || !script.contains("frames") ||
+          !script["frames"].is_array() || script["frames"].empty())
+        throw InputError(file.string(),
+                         0,
+                         "frames",
+                         "expected {\"frames\": [{\"events\": [...]}, ...]}");
+      std::vector<ScriptFrame> frames;
+      for (std::size_t i = 0; i < script["frames"].size(); ++i)
+        {
+          const std::string where = "frames[" + std::to_string(i) + "]";
+          const auto       &entry = script["frames"][i];
+          ScriptFrame       frame;
+          try
+            {
+              if (!entry.is_object())
+                throw std::invalid_argument(where + ": not an object");
+              for (const auto &[key, value] : entry.items())
+                if (key != "events" && key != "repeat")
+                  throw std::invalid_argument(where + "." + key +
+                                              ": unknown (events, repeat)");
+              if (entry.contains("events"))
+                frame.events = ReplaySession::parse_events(entry["events"],
+                                                           where + ".events");
+              if (entry.contains("repeat"))
+                {
+                  if (!entry["repeat"].is_number_unsigned() ||
+                      entry["repeat"].get<unsigned>() < 1 ||
+                      entry["repeat"].get<unsigned>() > 1000)
+                    throw std::invalid_argument(where +
+                                                ".repeat: not 1 to 1000");
+                  frame.repeat = entry["repeat"].get<unsigned>();
+                }
+            }
+          catch (const std::invalid_argument &error)
+            {
+              const std::string message = error.what();
+              const std::size_t colon   = message.find(": ");
+              throw InputError(file.string(),
+                               0,
+                               message.substr(0, colon),
+                               message.substr(colon + 2));
+            }
+          frames.push_back(std::move(frame));
+        }
+      return frames;
+    }
+
+    int
+    run_script(const ReplayOptions            &options,
+               const RunFolder                &run,
+               const std::pair<unsigned, unsigned> size)
+    {
+      std::vector<ScriptFrame> frames;
+      try
+        {
+          frames = read_script(options.script);
+        }
+      catch (const std::exception &error)
+        {
+          std::cerr << "heartloop: error: " << error.what() << '\n';
+          return bad_input;
+        }
+      try
+        {
+          const fs::path out(options.output);
+          fs::create_directories(out);
+          ReplaySession session(run, size.first, size.second);
+          unsigned      n       = 0;
+          const auto    started = std::chrono::steady_clock::now();
+          for (const ScriptFrame &frame : frames)
+            for (unsigned k = 0; k < frame.repeat; ++k)
+              {
+                const render::Image image = session.next_frame(
+                  k == 0 ? frame.events : std::vector<render::InputEvent>());
+                char name[32];
+                std::snprintf(name, sizeof name, "replay_%04u.png", n++);
+                render::write_png(out / name, image);
+              }
+          const double seconds = std::chrono::duration<double>(
+                                   std::chrono::steady_clock::now() - started)
+                                   .count();
+          std::cerr << "replay: " << n << " frames at " << size.first << 'x'
+                    << size.second << " in " << seconds << " s ("
+                    << n / seconds << " frames/s, PNG files included)\n";
+          std::ofstream(out / "state.json") << session.state(true).dump(2)
+                                            << '\n';
+          std::cout << out.string() << '\n';
+        }
+      catch (const std::exception &error)
+        {
+          std::cerr << "heartloop: replay failed: " << error.what() << '\n';
+          return run_failure;
+        }
+      return success;
+    }
+
+    /// Names a request's Host may carry when the server listens on the
+    /// loopback: anything else is a DNS-rebinding page, refused.
+    bool
+    loopback_host(const std::string &host)
+    {
+      const std::string name = host.substr(0, host.rfind(':'));
+      return name == "127.0.0.1" || name == "localhost" || name == "[::1]";
+    }
+
+    int
+    serve(const ReplayOptions                &options,
+          const RunFolder                    &run,
+          const std::pair<unsigned, unsigned> size)
+    {
+      // SIGINT and SIGTERM go to one waiting thread, which stops the server.
+      sigset_t stop_signals;
+      sigemptyset(&stop_signals);
+      sigaddset(&stop_signals, SIGINT);
+      sigaddset(&stop_signals, SIGTERM);
+      pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+      RenderThread                   renderer;
+      std::unique_ptr<ReplaySession> session;
+      const auto                     with_session = [&] {
+        if (!session)
+          session =
+            std::make_unique<ReplaySession>(run, size.first, size.second);
+        return session.get();
+      };
+
+      httplib::Server server;
+      server.set_payload_max_length(256 * 1024);
+      const bool loopback = options.host == "127.0.0.1" ||
+                            options.host == "localhost" || options.host == "::1";
+      server.set_pre_routing_handler(
+        [&](const httplib::Request &request, httplib::Response &response) {
+          response.set_header("X-Content-Type-Options", "nosniff");
+          response.set_header("Cache-Control", "no-store");
+          if (loopback && !loopback_host(request.get_header_value("Host")))
+            {
+              response.status = 403;
+              response.set_content("replay: this server answers only "
+                                   "127.0.0.1 and localhost\n",
+                                   "text/plain");
+              return httplib::Server::HandlerResponse::Handled;
+            }
+          return httplib::Server::HandlerResponse::Unhandled;
+        });
+      server.Get("/", [](const httplib::Request &, httplib::Response &response) {
+        response.set_content(replay_page, "text/html; charset=utf-8");
+      });
+      server.Get("/state",
+                 [&](const httplib::Request &, httplib::Response &response) {
+                   const std::string state = renderer.run<std::string>(
+                     [&] { return with_session()->state(true).dump(); });
+                   response.set_content(state, "application/json");
+                 });
+      server.Post("/frame", [&](const httplib::Request &request,
+                                httplib::Response       &response) {
+        std::vector<render::InputEvent> events;
+        try
+          {
+            const nlohmann::json body = nlohmann::json::parse(request.body);
+            if (!body.is_object() || !body.contains("events"))
+              throw std::invalid_argument("body: expected {\"events\": [...]}");
+            events = ReplaySession::parse_events(body["events"], "events");
+          }
+        catch (const std::exception &error)
+          {
+            response.status = 400;
+            response.set_content(std::string("replay: bad request: ") +
+                                   error.what() + "\n",
+                                 "text/plain");
+            return;
+          }
+        try
+          {
+            std::string state;
+            const auto  png = renderer.run<std::vector<std::uint8_t>>([&] {
+              ReplaySession *replay = with_session();
+              const auto     bytes  = render::encode_png(replay->next_frame(events));
+              state                 = replay->state().dump();
+              return bytes;
+            });
+            response.set_header("X-Replay-State", state);
+            response.set_content(reinterpret_cast<const char *>(png.data()),
+                                 png.size(),
+                                 "image/png");
+          }
+        catch (const std::exception &error)
+          {
+            response.status = 500;
+            response.set_content(std::string("replay: ") + error.what() + "\n",
+                                 "text/plain");
+            std::cerr << "replay: " << error.what() << '\n';
+          }
+      });
+
+      int port = static_cast<int>(options.port);
+      if (port == 0)
+        port = server.bind_to_any_port(options.host);
+      else if (!server.bind_to_port(options.host, port))
+        port = -1;
+      if (port <= 0)
+        {
+          std::cerr << "heartloop: error: cannot listen on " << options.host
+                    << ':' << options.port << " (in use, or not an address "
+                    << "of this machine)\n";
+          return run_failure;
+        }
+      if (!loopback)
+        std::cerr << "replay: warning: listening on " << options.host
+                  << ": anyone who reaches this machine sees the run\n";
+      std::cerr << "replay: " << run.folder().string() << ", "
+                << run.n_states() << " saved states, frames " << size.first
+                << 'x' << size.second << "; Ctrl-C stops\n";
+      const std::string shown_host =
+        options.host == "0.0.0.0" ? "127.0.0.1" : options.host;
+      std::cout << "replay: http://" << shown_host << ':' << port << "/"
+                << std::endl;
+
+      std::atomic<bool> signalled{false};
+      std::thread       stopper([&] {
+        int signal = 0;
+        sigwait(&stop_signals, &signal);
+        signalled = true;
+        server.stop();
+      });
+      const bool listened = server.listen_after_bind();
+      if (!signalled)
+        pthread_kill(stopper.native_handle(), SIGTERM); // wake it to end
+      stopper.join();
+      renderer.run<int>([&] {
+        session.reset();
+        return 0;
+      });
+      if (!listened && !signalled)
+        {
+          std::cerr << "heartloop: replay failed: the server stopped "
+                       "listening\n";
+          return run_failure;
+        }
+      std::cerr << "replay: stopped\n";
+      return success;
+    }
+  } // namespace
+
+  int
+  replay(const ReplayOptions &options)
+  {
+    std::optional<RunFolder>      run;
+    std::pair<unsigned, unsigned> size;
+    try
+      {
+        size = parse_size(options.size);
+        if (options.script.empty() != options.output.empty())
+          throw std::runtime_error("--script and --out go together");
+        run.emplace(options.run_directory);
+        run->state(0); // the first state must read
+      }
+    catch (const std::exception &error)
+      {
+        std::cerr << "heartloop: error: " << error.what() << '\n';
+        return bad_input;
+      }
+    return options.script.empty() ? serve(options, *run, size)
+                                  : run_script(options, *run, size);
+  }
+} // namespace app
