@@ -104,7 +104,7 @@ namespace app
                 const render::SurfaceMesh &mesh,
                 const std::string         &title)
     {
-      const bool custom = style.camera == render::CameraPreset::custom;
+      const bool     custom = style.camera == render::CameraPreset::custom;
       render::View3D view =
         biventricle_view(style.slice && !custom ? render::CameraPreset::basal
                                                 : style.camera,

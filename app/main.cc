@@ -58,8 +58,8 @@ main(int argc, char **argv)
   const CLI::App *render   = app::add_render_command(cli, render_options);
   const CLI::App *mechanics =
     app::add_mechanics_command(cli, mechanics_options);
-  const CLI::App *study = app::add_study_command(cli, study_options);
-  const CLI::App *movie = app::add_movie_command(cli, movie_options);
+  const CLI::App *study  = app::add_study_command(cli, study_options);
+  const CLI::App *movie  = app::add_movie_command(cli, movie_options);
   const CLI::App *replay = app::add_replay_command(cli, replay_options);
 
   // 2. Parse; a bad command line is bad input.

@@ -4,8 +4,8 @@
 #include "app/replay_command.h"
 
 #include "app/exit_codes.h"
-#include "app/replay_session.h"
 #include "app/replay_page.h"
+#include "app/replay_session.h"
 #include "render/backends/png_file.h"
 #include "solver/core/input_error.h"
 
@@ -43,23 +43,30 @@ namespace app
       "mouse, slice, the PV loop with the current state). With --script, the "
       "same interface driven by a file of input events writes its frames "
       "(for CI and reproducible figures).");
-    command->add_option("RUN_DIR", options.run_directory, "a coupled run's folder")
+    command
+      ->add_option("RUN_DIR", options.run_directory, "a coupled run's folder")
       ->required();
-    command->add_option("--port",
-                        options.port,
-                        "TCP port (default 8080; 0: any free port, printed)")
+    command
+      ->add_option("--port",
+                   options.port,
+                   "TCP port (default 8080; 0: any free port, printed)")
       ->check(CLI::Range(0u, 65535u));
-    command->add_option("--host",
-                        options.host,
-                        "address to listen on (default 127.0.0.1, this "
-                        "machine only; 0.0.0.0 exposes the run to the network)");
-    command->add_option("--size", options.size, "frame WxH [px] (default 800x600)");
+    command->add_option(
+      "--host",
+      options.host,
+      "address to listen on (default 127.0.0.1, this "
+      "machine only; 0.0.0.0 exposes the run to the network)");
+    command->add_option("--size",
+                        options.size,
+                        "frame WxH [px] (default 800x600)");
     command->add_option("--script",
                         options.script,
                         "EVENTS.json: {\"frames\": [{\"events\": [...], "
                         "\"repeat\": n}, ...]}; one frame per entry (and "
                         "repeat)");
-    command->add_option("--out", options.output, "folder of the script's frames");
+    command->add_option("--out",
+                        options.output,
+                        "folder of the script's frames");
     return command;
   }
 
@@ -71,7 +78,8 @@ namespace app
     public:
       RenderThread()
           : thread_([this] { loop(); })
-      {}
+      {
+      }
 
       ~RenderThread()
       {
@@ -128,7 +136,7 @@ namespace app
     parse_size(const std::string &size)
     {
       unsigned           width = 0, height = 0;
-      char               x     = 0;
+      char               x = 0;
       std::string        rest;
       std::istringstream in(size);
       if (!(in >> width >> x >> height) || (x != 'x' && x != 'X') ||
@@ -157,16 +165,17 @@ namespace app
         throw InputError(file.string(), 0, "--script", "cannot read the file");
       const std::string text((std::istreambuf_iterator<char>(in)),
                              std::istreambuf_iterator<char>());
-      nlohmann::json script;
+      nlohmann::json    script;
       try
         {
           script = nlohmann::json::parse(text);
         }
       catch (const nlohmann::json::parse_error &error)
         {
-          const std::size_t end  = std::min(error.byte, text.size());
-          const unsigned    line = 1 + static_cast<unsigned>(std::count(
-                                      text.begin(), text.begin() + end, '\n'));
+          const std::size_t end = std::min(error.byte, text.size());
+          const unsigned    line =
+            1 + static_cast<unsigned>(
+                  std::count(text.begin(), text.begin() + end, '\n'));
           throw InputError(file.string(), line, "--script", "not valid JSON");
         }
       if (!script.is_object() || !script.contains("frames") ||
@@ -217,8 +226,8 @@ namespace app
     }
 
     int
-    run_script(const ReplayOptions            &options,
-               const RunFolder                &run,
+    run_script(const ReplayOptions                &options,
+               const RunFolder                    &run,
                const std::pair<unsigned, unsigned> size)
     {
       std::vector<ScriptFrame> frames;
@@ -251,10 +260,10 @@ namespace app
                                    std::chrono::steady_clock::now() - started)
                                    .count();
           std::cerr << "replay: " << n << " frames at " << size.first << 'x'
-                    << size.second << " in " << seconds << " s ("
-                    << n / seconds << " frames/s, PNG files included)\n";
-          std::ofstream(out / "state.json") << session.state(true).dump(2)
-                                            << '\n';
+                    << size.second << " in " << seconds << " s (" << n / seconds
+                    << " frames/s, PNG files included)\n";
+          std::ofstream(out / "state.json")
+            << session.state(true).dump(2) << '\n';
           std::cout << out.string() << '\n';
         }
       catch (const std::exception &error)
@@ -297,8 +306,15 @@ namespace app
 
       httplib::Server server;
       server.set_payload_max_length(256 * 1024);
+      // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a
+      // second replay on the same port would share it silently.
+      server.set_socket_options([](const socket_t socket) {
+        const int yes = 1;
+        setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+      });
       const bool loopback = options.host == "127.0.0.1" ||
-                            options.host == "localhost" || options.host == "::1";
+                            options.host == "localhost" ||
+                            options.host == "::1";
       server.set_pre_routing_handler(
         [&](const httplib::Request &request, httplib::Response &response) {
           response.set_header("X-Content-Type-Options", "nosniff");
@@ -313,55 +329,61 @@ namespace app
             }
           return httplib::Server::HandlerResponse::Unhandled;
         });
-      server.Get("/", [](const httplib::Request &, httplib::Response &response) {
-        response.set_content(replay_page, "text/html; charset=utf-8");
-      });
+      server.Get("/",
+                 [](const httplib::Request &, httplib::Response &response) {
+                   response.set_content(replay_page,
+                                        "text/html; charset=utf-8");
+                 });
       server.Get("/state",
                  [&](const httplib::Request &, httplib::Response &response) {
                    const std::string state = renderer.run<std::string>(
                      [&] { return with_session()->state(true).dump(); });
                    response.set_content(state, "application/json");
                  });
-      server.Post("/frame", [&](const httplib::Request &request,
-                                httplib::Response       &response) {
-        std::vector<render::InputEvent> events;
-        try
-          {
-            const nlohmann::json body = nlohmann::json::parse(request.body);
-            if (!body.is_object() || !body.contains("events"))
-              throw std::invalid_argument("body: expected {\"events\": [...]}");
-            events = ReplaySession::parse_events(body["events"], "events");
-          }
-        catch (const std::exception &error)
-          {
-            response.status = 400;
-            response.set_content(std::string("replay: bad request: ") +
-                                   error.what() + "\n",
-                                 "text/plain");
-            return;
-          }
-        try
-          {
-            std::string state;
-            const auto  png = renderer.run<std::vector<std::uint8_t>>([&] {
-              ReplaySession *replay = with_session();
-              const auto     bytes  = render::encode_png(replay->next_frame(events));
-              state                 = replay->state().dump();
-              return bytes;
-            });
-            response.set_header("X-Replay-State", state);
-            response.set_content(reinterpret_cast<const char *>(png.data()),
-                                 png.size(),
-                                 "image/png");
-          }
-        catch (const std::exception &error)
-          {
-            response.status = 500;
-            response.set_content(std::string("replay: ") + error.what() + "\n",
-                                 "text/plain");
-            std::cerr << "replay: " << error.what() << '\n';
-          }
-      });
+      server.Post(
+        "/frame",
+        [&](const httplib::Request &request, httplib::Response &response) {
+          std::vector<render::InputEvent> events;
+          try
+            {
+              const nlohmann::json body = nlohmann::json::parse(request.body);
+              if (!body.is_object() || !body.contains("events"))
+                throw std::invalid_argument(
+                  "body: expected {\"events\": [...]}");
+              events = ReplaySession::parse_events(body["events"], "events");
+            }
+          catch (const std::exception &error)
+            {
+              response.status = 400;
+              response.set_content(std::string("replay: bad request: ") +
+                                     error.what() + "\n",
+                                   "text/plain");
+              return;
+            }
+          try
+            {
+              std::string state;
+              const auto  png = renderer.run<std::vector<std::uint8_t>>([&] {
+                ReplaySession *replay = with_session();
+                const auto     bytes =
+                  render::encode_png(replay->next_frame(events));
+                state = replay->state().dump();
+                return bytes;
+              });
+              response.set_header("X-Replay-State", state);
+              response.set_content(reinterpret_cast<const char *>(png.data()),
+                                   png.size(),
+                                   "image/png");
+            }
+          catch (const std::exception &error)
+            {
+              response.status = 500;
+              response.set_content(std::string("replay: ") + error.what() +
+                                     "\n",
+                                   "text/plain");
+              std::cerr << "replay: " << error.what() << '\n';
+            }
+        });
 
       int port = static_cast<int>(options.port);
       if (port == 0)
@@ -378,9 +400,9 @@ namespace app
       if (!loopback)
         std::cerr << "replay: warning: listening on " << options.host
                   << ": anyone who reaches this machine sees the run\n";
-      std::cerr << "replay: " << run.folder().string() << ", "
-                << run.n_states() << " saved states, frames " << size.first
-                << 'x' << size.second << "; Ctrl-C stops\n";
+      std::cerr << "replay: " << run.folder().string() << ", " << run.n_states()
+                << " saved states, frames " << size.first << 'x' << size.second
+                << "; Ctrl-C stops\n";
       const std::string shown_host =
         options.host == "0.0.0.0" ? "127.0.0.1" : options.host;
       std::cout << "replay: http://" << shown_host << ':' << port << "/"
@@ -393,7 +415,7 @@ namespace app
         signalled = true;
         server.stop();
       });
-      const bool listened = server.listen_after_bind();
+      const bool        listened = server.listen_after_bind();
       if (!signalled)
         pthread_kill(stopper.native_handle(), SIGTERM); // wake it to end
       stopper.join();

@@ -64,7 +64,7 @@ namespace app
       , renderer_(15.0f)
   {
     // The camera orbits the centre of the first state's bounding box.
-    const auto &points = saved(0).mechanics.points;
+    const auto          &points = saved(0).mechanics.points;
     std::array<float, 3> low{{std::numeric_limits<float>::max(),
                               std::numeric_limits<float>::max(),
                               std::numeric_limits<float>::max()}};
@@ -109,11 +109,11 @@ namespace app
       state.mechanics.point_fields.at(stress ? field : std::string("|d|"));
     const auto [low, high] = std::minmax_element(values.begin(), values.end());
     if (!stress)
-      return {{static_cast<float>(scale * *low),
-               static_cast<float>(scale * *high)}};
+      return {
+        {static_cast<float>(scale * *low), static_cast<float>(scale * *high)}};
     // Diverging: symmetric about 0, as the frames draw it.
-    const float bound = static_cast<float>(
-      scale * std::max(std::abs(*low), std::abs(*high)));
+    const float bound =
+      static_cast<float>(scale * std::max(std::abs(*low), std::abs(*high)));
     return {{-bound, bound}};
   }
 
@@ -152,16 +152,15 @@ namespace app
         else
           {
             view_.azimuth -= 0.5f * io.MouseDelta.x;
-            view_.elevation = std::clamp(view_.elevation +
-                                           0.5f * io.MouseDelta.y,
-                                         -90.0f,
-                                         90.0f);
+            view_.elevation =
+              std::clamp(view_.elevation + 0.5f * io.MouseDelta.y,
+                         -90.0f,
+                         90.0f);
           }
       }
     if (inside && !io.WantCaptureMouse && io.MouseWheel != 0)
-      view_.zoom = std::clamp(view_.zoom * std::pow(1.15f, io.MouseWheel),
-                              0.2f,
-                              20.0f);
+      view_.zoom =
+        std::clamp(view_.zoom * std::pow(1.15f, io.MouseWheel), 0.2f, 20.0f);
     if (!io.WantCaptureKeyboard)
       {
         const unsigned last = run_.n_states() - 1;
@@ -188,7 +187,7 @@ namespace app
         ImGui::TextWrapped("traces.csv is written at the end of the run.");
         return;
       }
-    const auto  &trace = run_.trace();
+    const auto  &trace  = run_.trace();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(width, height));
     note("pv_loop");
@@ -209,16 +208,17 @@ namespace app
         }
     const render::AxisTicks v_ticks = render::nice_ticks(v_low, v_high, 4);
     const render::AxisTicks p_ticks = render::nice_ticks(p_low, p_high, 4);
-    const float  text = ImGui::GetTextLineHeight();
-    const ImVec2 low(origin.x + 3.2f * text, origin.y + 0.5f * text);
-    const ImVec2 high(origin.x + width - 0.5f * text,
+    const float             text    = ImGui::GetTextLineHeight();
+    const ImVec2            low(origin.x + 3.2f * text, origin.y + 0.5f * text);
+    const ImVec2            high(origin.x + width - 0.5f * text,
                       origin.y + height - 2.4f * text);
-    const auto   at = [&](const double v, const double p) {
-      return ImVec2(
-        low.x + float((v - v_ticks.min) / (v_ticks.max - v_ticks.min)) *
-                  (high.x - low.x),
-        high.y - float((p - p_ticks.min) / (p_ticks.max - p_ticks.min)) *
-                   (high.y - low.y));
+    const auto              at = [&](const double v, const double p) {
+      return ImVec2(low.x +
+                      float((v - v_ticks.min) / (v_ticks.max - v_ticks.min)) *
+                        (high.x - low.x),
+                    high.y -
+                      float((p - p_ticks.min) / (p_ticks.max - p_ticks.min)) *
+                        (high.y - low.y));
     };
     const ImU32 ink = ImGui::GetColorU32(ImGuiCol_Text);
     draw->AddRect(low, high, ink);
@@ -227,10 +227,10 @@ namespace app
         const std::string label = v_ticks.label(v);
         const ImVec2      x     = at(v, p_ticks.min);
         draw->AddLine(x, ImVec2(x.x, x.y - 4), ink);
-        draw->AddText(
-          ImVec2(x.x - 0.5f * ImGui::CalcTextSize(label.c_str()).x, x.y + 2),
-          ink,
-          label.c_str());
+        draw->AddText(ImVec2(x.x - 0.5f * ImGui::CalcTextSize(label.c_str()).x,
+                             x.y + 2),
+                      ink,
+                      label.c_str());
       }
     for (const double p : p_ticks.values)
       {
@@ -282,7 +282,7 @@ namespace app
   ReplaySession::interface()
   {
     widgets_.clear();
-    const unsigned   last  = run_.n_states() - 1;
+    const unsigned         last = run_.n_states() - 1;
     const ImGuiWindowFlags fixed =
       ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
@@ -371,10 +371,10 @@ namespace app
     ImGui::End();
 
     // The timeline, under the 3D view.
-    ImGui::SetNextWindowPos(ImVec2(float(panel_width_),
-                                   float(height_ - timeline_height_)));
-    ImGui::SetNextWindowSize(ImVec2(float(width_ - panel_width_),
-                                    float(timeline_height_)));
+    ImGui::SetNextWindowPos(
+      ImVec2(float(panel_width_), float(height_ - timeline_height_)));
+    ImGui::SetNextWindowSize(
+      ImVec2(float(width_ - panel_width_), float(timeline_height_)));
     ImGui::Begin("timeline", nullptr, fixed);
     if (ImGui::Button(view_.playing ? "pause" : "play", ImVec2(60, 0)))
       view_.playing = !view_.playing;
@@ -446,17 +446,15 @@ namespace app
     // The orbit: the view direction d and up u from azimuth and elevation,
     // right = u x d; (0, 0) is the anterior preset (d = +y, u = +z).
     const float a = view_.azimuth * degree, e = view_.elevation * degree;
-    const std::array<float, 3> d{{-std::sin(a) * std::cos(e),
-                                  std::cos(a) * std::cos(e),
-                                  std::sin(e)}};
-    const std::array<float, 3> u{{std::sin(a) * std::sin(e),
-                                  -std::cos(a) * std::sin(e),
-                                  std::cos(e)}};
+    const std::array<float, 3> d{
+      {-std::sin(a) * std::cos(e), std::cos(a) * std::cos(e), std::sin(e)}};
+    const std::array<float, 3> u{
+      {std::sin(a) * std::sin(e), -std::cos(a) * std::sin(e), std::cos(e)}};
     const std::array<float, 3> r{{u[1] * d[2] - u[2] * d[1],
                                   u[2] * d[0] - u[0] * d[2],
                                   u[0] * d[1] - u[1] * d[0]}};
-    render::Camera &camera = style.custom_camera;
-    camera.preset          = render::CameraPreset::custom;
+    render::Camera            &camera = style.custom_camera;
+    camera.preset                     = render::CameraPreset::custom;
     for (unsigned c = 0; c < 3; ++c)
       {
         camera.target[c] =
@@ -500,22 +498,22 @@ namespace app
   ReplaySession::state(const bool widgets) const
   {
     nlohmann::json state;
-    state["frame"]     = view_.frame;
-    state["n_frames"]  = run_.n_states();
-    const auto found   = states_.find(view_.frame);
-    state["time_ms"]   = found == states_.end()
-                           ? nlohmann::json(nullptr)
-                           : nlohmann::json(1e3 * found->second.time);
-    state["field"]     = view_.field;
-    state["playing"]   = view_.playing;
-    state["slice"]     = view_.slice;
-    state["colormap"]  = view_.colormap;
-    state["range"]     = view_.auto_range ? nlohmann::json("own")
-                                          : nlohmann::json(view_.range);
-    state["camera"]    = {{"azimuth", view_.azimuth},
-                          {"elevation", view_.elevation},
-                          {"zoom", view_.zoom},
-                          {"pan", view_.pan}};
+    state["frame"]    = view_.frame;
+    state["n_frames"] = run_.n_states();
+    const auto found  = states_.find(view_.frame);
+    state["time_ms"]  = found == states_.end()
+                          ? nlohmann::json(nullptr)
+                          : nlohmann::json(1e3 * found->second.time);
+    state["field"]    = view_.field;
+    state["playing"]  = view_.playing;
+    state["slice"]    = view_.slice;
+    state["colormap"] = view_.colormap;
+    state["range"] =
+      view_.auto_range ? nlohmann::json("own") : nlohmann::json(view_.range);
+    state["camera"] = {{"azimuth", view_.azimuth},
+                       {"elevation", view_.elevation},
+                       {"zoom", view_.zoom},
+                       {"pan", view_.pan}};
     if (widgets)
       state["widgets"] = widgets_;
     return state;
@@ -525,7 +523,7 @@ namespace app
   ReplaySession::parse_events(const nlohmann::json &events,
                               const std::string    &where)
   {
-    using Type = render::InputEvent::Type;
+    using Type                                     = render::InputEvent::Type;
     static const std::map<std::string, Type> types = {
       {"mouse_move", Type::mouse_move},
       {"mouse_down", Type::mouse_down},
@@ -545,14 +543,14 @@ namespace app
         const auto       &in = events[i];
         if (!in.is_object())
           throw std::invalid_argument(at + ": not an object");
-        const auto number = [&](const char *name,
-                                const double low,
-                                const double high) -> float {
+        const auto number =
+          [&](const char *name, const double low, const double high) -> float {
           if (!in.contains(name))
             throw std::invalid_argument(at + "." + name + ": missing");
           if (!in[name].is_number() || !(in[name].get<double>() >= low) ||
               !(in[name].get<double>() <= high))
-            throw std::invalid_argument(at + "." + name + ": not a number in [" +
+            throw std::invalid_argument(at + "." + name +
+                                        ": not a number in [" +
                                         std::to_string(int(low)) + ", " +
                                         std::to_string(int(high)) + "]");
           return in[name].get<float>();
@@ -565,9 +563,9 @@ namespace app
           return in[name].get<std::string>();
         };
         render::InputEvent event;
-        const auto type = in.contains("type") && in["type"].is_string()
-                            ? types.find(in["type"].get<std::string>())
-                            : types.end();
+        const auto         type = in.contains("type") && in["type"].is_string()
+                                    ? types.find(in["type"].get<std::string>())
+                                    : types.end();
         if (type == types.end())
           throw std::invalid_argument(
             at + ".type: expected mouse_move, mouse_down, mouse_up, wheel, "

@@ -27,7 +27,7 @@ namespace app
     /// The field's own colour range, or range.
     bool                 auto_range = true;
     std::array<float, 2> range{{0, 1}};
-    std::string          colormap = "own"; ///< own, sequential, diverging
+    std::string          colormap  = "own"; ///< own, sequential, diverging
     float                azimuth   = 0;     ///< [deg] about the long axis
     float                elevation = 0;     ///< [deg] towards the base
     float                zoom      = 1;
@@ -95,19 +95,19 @@ namespace app
     void
     note(const std::string &widget);
 
-    const RunFolder                                 &run_;
-    unsigned                                         width_, height_;
-    unsigned                                         panel_width_;
-    unsigned                                         timeline_height_;
-    render::UiCanvas                                 canvas_;
-    render::SurfaceRenderer                          renderer_;
-    ReplayView                                       view_;
-    std::map<unsigned, SavedState>                   states_;
-    std::map<std::string, std::array<float, 4>>      widgets_;
-    std::string                                      cached_key_;
-    render::Image                                    cached_image_;
-    std::array<float, 3>                             centre_{};
-    float                                            radius_ = 1;
-    bool                                             dragging_view_ = false;
+    const RunFolder                            &run_;
+    unsigned                                    width_, height_;
+    unsigned                                    panel_width_;
+    unsigned                                    timeline_height_;
+    render::UiCanvas                            canvas_;
+    render::SurfaceRenderer                     renderer_;
+    ReplayView                                  view_;
+    std::map<unsigned, SavedState>              states_;
+    std::map<std::string, std::array<float, 4>> widgets_;
+    std::string                                 cached_key_;
+    render::Image                               cached_image_;
+    std::array<float, 3>                        centre_{};
+    float                                       radius_        = 1;
+    bool                                        dragging_view_ = false;
   };
 } // namespace app

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Re-renders the visual-regression baselines (tests/visual/baselines/) from
-# scenes/circulation_0d.prm, tests/visual/scene3d_images and
-# scenes/biventricle.prm (heartloop mesh, heartloop fibers) with the current
-# build. Review the new PNGs (git diff shows them changed) before committing
+# scenes/circulation_0d.prm, tests/visual/scene3d_images,
+# scenes/biventricle.prm (heartloop mesh, heartloop fibers) and a tiny coupled
+# run of scenes/demo.prm (its frames and the scripted replay; about 75 s) with
+# the current build. Review the new PNGs (git diff shows them changed) before committing
 # them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -28,4 +29,17 @@ echo "refreshed tests/visual/baselines/saved_vtu_slice.png"
 "$build/heartloop" fibers "$root/scenes/biventricle.prm" --method brbm --out "$out/fibers" "${small[@]}" >/dev/null
 cp "$out/fibers/images/fibers_brbm_anterior.png" "$root/tests/visual/baselines/biventricle_fibers_brbm.png"
 echo "refreshed tests/visual/baselines/biventricle_fibers_brbm.png"
+"$build/heartloop" run "$root/scenes/demo.prm" --out "$out/coupled" "${small[@]}" \
+  --set "coupling/duration=0.015" --set "coupling/output interval=0.005" \
+  --set "ep run/prepacing beats=0" >/dev/null
+for frame in calcium displacement S_ff fibers pv_loop; do
+  cp "$out/coupled/images/${frame}_0003.png" "$root/tests/visual/baselines/coupled_$frame.png"
+  echo "refreshed tests/visual/baselines/coupled_$frame.png"
+done
+"$build/heartloop" replay "$out/coupled" --script "$root/tests/visual/replay_script.json" \
+  --out "$out/replay" >/dev/null
+for frame in 0000 0001 0002; do
+  cp "$out/replay/replay_$frame.png" "$root/tests/visual/baselines/replay_$frame.png"
+  echo "refreshed tests/visual/baselines/replay_$frame.png"
+done
 rm -rf "$out"

@@ -146,6 +146,7 @@ set_tests_properties(land2015_benchmark.two_ranks PROPERTIES LABELS "unit;mpi"
 
 add_subdirectory(cli)
 add_subdirectory(visual)
+add_subdirectory(browser)
 
 # Formatting is checked, never done by hand: `cmake --build build --target indent`.
 if(CLANG_FORMAT)

@@ -62,21 +62,48 @@ namespace render
   std::vector<std::uint8_t>
   encode_png(const Image &image)
   {
-    png_image png;
-    std::memset(&png, 0, sizeof png);
-    png.version = PNG_IMAGE_VERSION;
-    png.width   = image.width;
-    png.height  = image.height;
-    png.format  = PNG_FORMAT_RGBA;
-    png_alloc_size_t size = 0;
-    if (!png_image_write_to_memory(
-          &png, nullptr, &size, 0, image.rgba.data(), 0, nullptr))
-      throw PngError(std::string("cannot encode PNG (") + png.message + ")");
-    std::vector<std::uint8_t> bytes(size);
-    if (!png_image_write_to_memory(
-          &png, bytes.data(), &size, 0, image.rgba.data(), 0, nullptr))
-      throw PngError(std::string("cannot encode PNG (") + png.message + ")");
-    bytes.resize(size);
+    // The full libpng API, for a fast setting: zlib level 1 and the Sub
+    // filter encode about four times faster than the defaults, and the
+    // replay sends a frame per input.
+    png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (info == nullptr)
+      {
+        png_destroy_write_struct(&png, nullptr);
+        throw PngError("cannot encode PNG (out of memory)");
+      }
+    std::vector<std::uint8_t> bytes;
+    if (setjmp(png_jmpbuf(png)))
+      {
+        png_destroy_write_struct(&png, &info);
+        throw PngError("cannot encode PNG");
+      }
+    png_set_write_fn(
+      png,
+      &bytes,
+      [](png_structp writer, png_bytep data, png_size_t length) {
+        auto *out =
+          static_cast<std::vector<std::uint8_t> *>(png_get_io_ptr(writer));
+        out->insert(out->end(), data, data + length);
+      },
+      nullptr);
+    png_set_IHDR(png,
+                 info,
+                 image.width,
+                 image.height,
+                 8,
+                 PNG_COLOR_TYPE_RGBA,
+                 PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, 1);
+    png_set_filter(png, 0, PNG_FILTER_SUB);
+    png_write_info(png, info);
+    for (unsigned y = 0; y < image.height; ++y)
+      png_write_row(png, const_cast<png_bytep>(image.pixel(0, y)));
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
     return bytes;
   }
 } // namespace render

@@ -3,8 +3,8 @@
 
 #include "render/core/image.h"
 
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <stdexcept>
 #include <vector>
 

@@ -170,7 +170,10 @@ namespace render
       ImVec2(0, 0),
       ImVec2(float(width_), float(height_)));
     ImGui::Render();
-    glViewport(0, 0, static_cast<GLsizei>(width_), static_cast<GLsizei>(height_));
+    glViewport(0,
+               0,
+               static_cast<GLsizei>(width_),
+               static_cast<GLsizei>(height_));
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());

@@ -46,7 +46,9 @@ namespace render
   class UiCanvas
   {
   public:
-    UiCanvas(unsigned width, unsigned height, float font_size,
+    UiCanvas(unsigned           width,
+             unsigned           height,
+             float              font_size,
              const std::string &font_file);
     ~UiCanvas();
 

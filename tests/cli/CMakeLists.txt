@@ -24,7 +24,7 @@ endfunction()
 
 heartloop_cli_test(version EXIT 0 ARGS --version STDOUT "^heartloop [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 heartloop_cli_test(help EXIT 0 ARGS --help STDOUT "Exit codes: 0 success, 1 run failure, 2 bad input")
-foreach(command run params compare mesh fibers render ep niederer mechanics land2015 study movie)
+foreach(command run params compare mesh fibers render ep niederer mechanics land2015 study movie replay)
   heartloop_cli_test(help_${command} EXIT 0 ARGS ${command} --help STDOUT "Usage:.*${command}")
 endforeach()
 heartloop_cli_test(no_command EXIT 2 ARGS STDERR "heartloop: error:")
@@ -322,11 +322,8 @@ set_tests_properties(cli.movie_without_ffmpeg PROPERTIES ENVIRONMENT "PATH=/none
 set_tests_properties(cli.movie_baseline_layout cli.movie_one_series cli.movie_unknown_series
                      cli.movie_without_ffmpeg PROPERTIES FIXTURES_REQUIRED demo_frames)
 
-# heartloop render RUN_DIR: the run's frames again from its saved states,
-# byte for byte; other settings; bad input.
-add_test(NAME cli.render_run_frames_identical
-         COMMAND ${CMAKE_COMMAND} -DHEARTLOOP=$<TARGET_FILE:heartloop> -DRUN=${WORK}/demo
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frames.cmake)
+# heartloop render RUN_DIR (identity with the run's frames: tests/visual):
+# other settings; bad input.
 heartloop_cli_test(render_run_other_settings EXIT 0
   ARGS render ${WORK}/demo --field S_ff --frames 1 --camera posterior --slice
        --size 320x240 --colormap sequential --out ${WORK}/demo_rendered
@@ -341,7 +338,29 @@ heartloop_cli_test(render_run_bad_size EXIT 2 ONE_LINE
   ARGS render ${WORK}/demo --size 800by600
   STDERR "--size 800by600: expected WxH, each 64 to 8000 px")
 heartloop_cli_test(render_not_a_run EXIT 2 ONE_LINE
-  ARGS render ${DATA} STDERR "scene.resolved.prm: missing: not the folder of a heartloop run")
-set_tests_properties(cli.render_run_frames_identical cli.render_run_other_settings
+  ARGS render ${DATA} STDERR "scene.resolved.prm: entry 'RUN_DIR': missing: not the folder of a heartloop run")
+set_tests_properties(cli.render_run_other_settings
                      cli.render_run_unknown_field cli.render_run_frames_out_of_range
                      cli.render_run_bad_size PROPERTIES FIXTURES_REQUIRED demo_frames)
+
+# heartloop replay: the server's protocol and safety (no browser), bad input.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.replay_server
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/replay_server.py
+                 $<TARGET_FILE:heartloop> ${WORK}/demo)
+heartloop_cli_test(replay_not_a_run EXIT 2 ONE_LINE
+  ARGS replay ${DATA} STDERR "scene.resolved.prm: entry 'RUN_DIR': missing: not the folder of a heartloop run")
+heartloop_cli_test(replay_bad_size EXIT 2 ONE_LINE
+  ARGS replay ${WORK}/demo --size 100x100 STDERR "--size 100x100: expected WxH, width 400 to 4000")
+heartloop_cli_test(replay_script_without_out EXIT 2 ONE_LINE
+  ARGS replay ${WORK}/demo --script ${DATA}/replay_bad_event.json STDERR "--script and --out go together")
+heartloop_cli_test(replay_script_unknown_event EXIT 2 ONE_LINE
+  ARGS replay ${WORK}/demo --script ${DATA}/replay_bad_event.json --out ${WORK}/replay_bad
+  STDERR "replay_bad_event.json: entry 'frames.1..events.0..type': expected mouse_move, mouse_down"
+  ABSENT ${WORK}/replay_bad)
+heartloop_cli_test(replay_script_syntax_error EXIT 2 ONE_LINE
+  ARGS replay ${WORK}/demo --script ${DATA}/replay_syntax.json --out ${WORK}/replay_syntax
+  STDERR "replay_syntax.json:3: entry '--script': not valid JSON" ABSENT ${WORK}/replay_syntax)
+set_tests_properties(cli.replay_server cli.replay_bad_size cli.replay_script_without_out
+                     cli.replay_script_unknown_event cli.replay_script_syntax_error
+                     PROPERTIES FIXTURES_REQUIRED demo_frames)

@@ -10,7 +10,7 @@ endif()
 file(GLOB frames RELATIVE "${RUN}/images" "${RUN}/images/*.png")
 list(LENGTH frames n)
 if(n LESS 16)
-  message(FATAL_ERROR "expected the 16 frames of two outputs in ${RUN}/images, found ${n}")
+  message(FATAL_ERROR "expected the frames of at least two outputs in ${RUN}/images, found ${n}")
 endif()
 foreach(frame ${frames})
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files

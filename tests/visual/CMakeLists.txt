@@ -128,3 +128,56 @@ add_test(NAME visual.render_saved_vtu_unknown_field
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake
                  -- $<TARGET_FILE:heartloop> render ${WORK}/biventricle_mesh/mesh.vtu --field nope)
 set_tests_properties(visual.render_saved_vtu_unknown_field PROPERTIES FIXTURES_REQUIRED biventricle_mesh LABELS visual)
+
+# A tiny coarse coupled run (the demo scene, three 5-ms steps, a saved state
+# per step, 320 x 240 frames): its frames of calcium, displacement, S_ff,
+# fibers and the PV loop at the last state against the baselines.
+add_test(NAME visual.render_coupled
+         COMMAND heartloop run scenes/demo.prm --out ${WORK}/coupled ${SMALL}
+                 --set "coupling/duration=0.015" --set "coupling/output interval=0.005"
+                 --set "ep run/prepacing beats=0"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(visual.render_coupled PROPERTIES FIXTURES_SETUP coupled_frames LABELS visual)
+foreach(frame calcium displacement S_ff fibers pv_loop)
+  add_test(NAME visual.coupled_${frame}
+           COMMAND heartloop compare ${BASELINES}/coupled_${frame}.png
+                   ${WORK}/coupled/images/${frame}_0003.png --diff ${WORK}/diff_coupled_${frame}.png)
+  set_tests_properties(visual.coupled_${frame} PROPERTIES FIXTURES_REQUIRED coupled_frames LABELS visual)
+endforeach()
+
+# heartloop render RUN_DIR with the run's settings draws the run's frames
+# byte for byte; another camera or another colormap must fail the baselines.
+add_test(NAME visual.rerender_coupled_identical
+         COMMAND ${CMAKE_COMMAND} -DHEARTLOOP=$<TARGET_FILE:heartloop> -DRUN=${WORK}/coupled
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/same_frames.cmake)
+set_tests_properties(visual.rerender_coupled_identical PROPERTIES FIXTURES_REQUIRED coupled_frames
+                     RESOURCE_LOCK coupled_rendered LABELS visual)
+add_test(NAME visual.rerender_coupled_changed
+         COMMAND ${CMAKE_COMMAND} -E chdir ${PROJECT_SOURCE_DIR} sh -c
+                 "$<TARGET_FILE:heartloop> render ${WORK}/coupled --frames 3 --field displacement --camera posterior --out ${WORK}/coupled_posterior && $<TARGET_FILE:heartloop> render ${WORK}/coupled --frames 3 --field calcium --colormap diverging --out ${WORK}/coupled_diverging")
+set_tests_properties(visual.rerender_coupled_changed PROPERTIES FIXTURES_REQUIRED coupled_frames
+                     FIXTURES_SETUP coupled_changed_frames LABELS visual)
+foreach(changed "displacement;coupled_posterior" "calcium;coupled_diverging")
+  list(GET changed 0 frame)
+  list(GET changed 1 folder)
+  add_test(NAME visual.${folder}_fails
+           COMMAND ${CMAKE_COMMAND} -DEXIT=1 -DSTDOUT=FAIL -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake
+                   -- $<TARGET_FILE:heartloop> compare ${BASELINES}/coupled_${frame}.png
+                   ${WORK}/${folder}/${frame}_0003.png)
+  set_tests_properties(visual.${folder}_fails PROPERTIES FIXTURES_REQUIRED coupled_changed_frames LABELS visual)
+endforeach()
+
+# The replay driven by a script of input events (replay_script.json: the
+# first frame, the timeline clicked to the last state and the field switched
+# to displacement, an orbit with the slice and the diverging colormap).
+add_test(NAME visual.replay_script
+         COMMAND heartloop replay ${WORK}/coupled --script ${CMAKE_CURRENT_SOURCE_DIR}/replay_script.json
+                 --out ${WORK}/replay)
+set_tests_properties(visual.replay_script PROPERTIES FIXTURES_REQUIRED coupled_frames
+                     FIXTURES_SETUP replay_frames LABELS visual)
+foreach(frame 0000 0001 0002)
+  add_test(NAME visual.replay_${frame}
+           COMMAND heartloop compare ${BASELINES}/replay_${frame}.png ${WORK}/replay/replay_${frame}.png
+                   --diff ${WORK}/diff_replay_${frame}.png)
+  set_tests_properties(visual.replay_${frame} PROPERTIES FIXTURES_REQUIRED replay_frames LABELS visual)
+endforeach()
