@@ -462,13 +462,16 @@ namespace app
       now.wall_s = previous_wall_s + std::chrono::duration<double>(
                                        std::chrono::steady_clock::now() - start)
                                        .count();
-      now.trace           = trace;
-      now.wall            = wall;
-      now.series          = series;
-      now.steps           = steps;
-      now.report          = report;
-      now.coarse_vertices = mechanics_mesh.get_vertices();
-      now.output_wall_s   = output_wall_s;
+      now.output_wall_s = output_wall_s;
+      if (is_root) // only rank 0 writes the records
+        {
+          now.trace           = trace;
+          now.wall            = wall;
+          now.series          = series;
+          now.steps           = steps;
+          now.report          = report;
+          now.coarse_vertices = mechanics_mesh.get_vertices();
+        }
       checkpoints.write(*model, now, resolved_scene, coupling.checkpoints_kept);
       output_wall_s += std::chrono::duration<double>(
                          std::chrono::steady_clock::now() - started)

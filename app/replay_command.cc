@@ -8,6 +8,7 @@
 #include "app/replay_session.h"
 #include "render/backends/png_file.h"
 #include "solver/core/input_error.h"
+#include "solver/io/atomic_file.h"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -262,8 +263,8 @@ namespace app
           std::cerr << "replay: " << n << " frames at " << size.first << 'x'
                     << size.second << " in " << seconds << " s (" << n / seconds
                     << " frames/s, PNG files included)\n";
-          std::ofstream(out / "state.json")
-            << session.state(true).dump(2) << '\n';
+          solver::io::AtomicFile::write(out / "state.json",
+                                        session.state(true).dump(2) + "\n");
           std::cout << out.string() << '\n';
         }
       catch (const std::exception &error)
