@@ -230,6 +230,7 @@ add_library(heartloop_app STATIC
   app/run_command.cc
   app/scene_loading.cc
   app/signal_flag.cc
+  app/size_option.cc
   app/surface_figures.cc)
 heartloop_setup_dealii_target(heartloop_app)
 target_include_directories(heartloop_app PRIVATE /usr/include/imgui)

@@ -145,6 +145,12 @@ namespace app
     command->add_flag("--frames-only",
                       options.frames_only,
                       "compose the panels (--layout) but do not call ffmpeg");
+    command
+      ->add_option("--images",
+                   options.images,
+                   "the frames' folder in RUN_DIR (default images; rendered "
+                   "for the frames of heartloop render RUN_DIR)")
+      ->check(CLI::IsMember({"images", "rendered"}));
     return command;
   }
 
@@ -156,10 +162,11 @@ namespace app
       return bad_input;
     };
     const fs::path run(options.run_directory);
-    const fs::path images = run / "images";
+    const fs::path images = run / options.images;
     if (!fs::is_directory(images))
-      return refuse(run.string() + ": no images/ folder (a coupled run with "
-                                   "coupling/frames = true writes it)");
+      return refuse(run.string() + ": no " + options.images +
+                    "/ folder (a coupled run with coupling/frames = true "
+                    "writes images/, heartloop render RUN_DIR rendered/)");
     if (options.field.empty() && options.layout.empty())
       return refuse("movie: give --field F or --layout baseline");
     if (!std::regex_match(options.field, std::regex("[A-Za-z0-9_|]*")))

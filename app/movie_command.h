@@ -1,5 +1,5 @@
 // heartloop movie RUN_DIR [--field F | --layout baseline] [--fps N]
-//                 [--out FILE.mp4] [--frames-only]
+//                 [--out FILE.mp4] [--frames-only] [--images rendered]
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,6 +16,7 @@ namespace app
     double      fps = 10;
     std::string output; ///< default RUN_DIR/movies/<field or layout>.mp4
     bool        frames_only = false;
+    std::string images      = "images"; ///< or "rendered" (heartloop render)
   };
 
   CLI::App *

@@ -4,6 +4,7 @@
 #include "app/exit_codes.h"
 
 #include "app/run_folder.h"
+#include "app/size_option.h"
 #include "render/backends/figure_renderer.h"
 #include "render/backends/png_file.h"
 #include "render/scene3d/surface_renderer.h"
@@ -84,22 +85,6 @@ namespace app
 
   namespace
   {
-    /// "WxH" -> {W, H}, each in [64, 8000]; throws naming --size.
-    std::pair<unsigned, unsigned>
-    parse_size(const std::string &size)
-    {
-      unsigned           width = 0, height = 0;
-      char               x = 0;
-      std::string        rest;
-      std::istringstream in(size);
-      if (!(in >> width >> x >> height) || (x != 'x' && x != 'X') ||
-          (in >> rest) || width < 64 || width > 8000 || height < 64 ||
-          height > 8000)
-        throw std::runtime_error("--size " + size +
-                                 ": expected WxH, each 64 to 8000 px");
-      return {width, height};
-    }
-
     /// "N" or "A-B" of [0, n) -> the first and last state; empty: all.
     std::pair<unsigned, unsigned>
     parse_frames(const std::string &frames, const unsigned n)
@@ -148,7 +133,8 @@ namespace app
         run.emplace(options.vtu_file);
         style = run_style(run->parameters());
         if (!options.size.empty())
-          std::tie(style.width, style.height) = parse_size(options.size);
+          std::tie(style.width, style.height) =
+            parse_size(options.size, 64, 64, 8000);
         style.camera = camera_presets().at(options.view);
         style.slice  = options.slice;
         if (!options.colormap.empty())

@@ -6,6 +6,7 @@
 #include "app/exit_codes.h"
 #include "app/replay_page.h"
 #include "app/replay_session.h"
+#include "app/size_option.h"
 #include "render/backends/png_file.h"
 #include "solver/core/input_error.h"
 #include "solver/io/atomic_file.h"
@@ -132,22 +133,6 @@ namespace app
       bool                              stopping_ = false;
       std::thread                       thread_;
     };
-
-    std::pair<unsigned, unsigned>
-    parse_size(const std::string &size)
-    {
-      unsigned           width = 0, height = 0;
-      char               x = 0;
-      std::string        rest;
-      std::istringstream in(size);
-      if (!(in >> width >> x >> height) || (x != 'x' && x != 'X') ||
-          (in >> rest) || width < 400 || width > 4000 || height < 300 ||
-          height > 4000)
-        throw std::runtime_error("--size " + size +
-                                 ": expected WxH, width 400 to 4000 and "
-                                 "height 300 to 4000 px");
-      return {width, height};
-    }
 
     struct ScriptFrame
     {
@@ -442,7 +427,7 @@ namespace app
     std::pair<unsigned, unsigned> size;
     try
       {
-        size = parse_size(options.size);
+        size = parse_size(options.size, 400, 300, 4000);
         if (options.script.empty() != options.output.empty())
           throw std::runtime_error("--script and --out go together");
         run.emplace(options.run_directory);

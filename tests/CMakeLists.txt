@@ -29,6 +29,7 @@ heartloop_unit_test(circulation_tests DEALII ON
           circulation/valve_test.cc
           circulation/closed_loop_circulation_test.cc
           circulation/state_file_test.cc
+          circulation/trace_csv_test.cc
           circulation/ventricle_biomarkers_test.cc
           circulation/ventricle_emulator_test.cc
   LIBRARIES heartloop_circulation heartloop_analysis)

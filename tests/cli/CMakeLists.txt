@@ -336,7 +336,7 @@ heartloop_cli_test(render_run_frames_out_of_range EXIT 2 ONE_LINE
   STDERR "--frames 1-7: expected N or A-B within the run's 2 saved states .0-1.")
 heartloop_cli_test(render_run_bad_size EXIT 2 ONE_LINE
   ARGS render ${WORK}/demo --size 800by600
-  STDERR "--size 800by600: expected WxH, each 64 to 8000 px")
+  STDERR "--size 800by600: expected WxH, width 64 to 8000 and height 64 to 8000 px")
 heartloop_cli_test(render_not_a_run EXIT 2 ONE_LINE
   ARGS render ${DATA} STDERR "scene.resolved.prm: entry 'RUN_DIR': missing: not the folder of a heartloop run")
 set_tests_properties(cli.render_run_other_settings
@@ -351,7 +351,7 @@ add_test(NAME cli.replay_server
 heartloop_cli_test(replay_not_a_run EXIT 2 ONE_LINE
   ARGS replay ${DATA} STDERR "scene.resolved.prm: entry 'RUN_DIR': missing: not the folder of a heartloop run")
 heartloop_cli_test(replay_bad_size EXIT 2 ONE_LINE
-  ARGS replay ${WORK}/demo --size 100x100 STDERR "--size 100x100: expected WxH, width 400 to 4000")
+  ARGS replay ${WORK}/demo --size 100x100 STDERR "--size 100x100: expected WxH, width 400 to 4000 and height 300 to 4000 px")
 heartloop_cli_test(replay_script_without_out EXIT 2 ONE_LINE
   ARGS replay ${WORK}/demo --script ${DATA}/replay_bad_event.json STDERR "--script and --out go together")
 heartloop_cli_test(replay_script_unknown_event EXIT 2 ONE_LINE

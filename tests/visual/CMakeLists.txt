@@ -151,7 +151,14 @@ add_test(NAME visual.rerender_coupled_identical
          COMMAND ${CMAKE_COMMAND} -DHEARTLOOP=$<TARGET_FILE:heartloop> -DRUN=${WORK}/coupled
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/same_frames.cmake)
 set_tests_properties(visual.rerender_coupled_identical PROPERTIES FIXTURES_REQUIRED coupled_frames
-                     RESOURCE_LOCK coupled_rendered LABELS visual)
+                     FIXTURES_SETUP coupled_rendered LABELS visual)
+# A movie of the re-rendered frames.
+add_test(NAME visual.movie_of_rendered_frames
+         COMMAND ${CMAKE_COMMAND} -DEXIT=0 "-DSTDOUT=S_ff_rendered.mp4\n$" -DPRESENT=${WORK}/S_ff_rendered.mp4
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake
+                 -- $<TARGET_FILE:heartloop> movie ${WORK}/coupled --images rendered --field S_ff
+                 --out ${WORK}/S_ff_rendered.mp4)
+set_tests_properties(visual.movie_of_rendered_frames PROPERTIES FIXTURES_REQUIRED coupled_rendered LABELS visual)
 add_test(NAME visual.rerender_coupled_changed
          COMMAND ${CMAKE_COMMAND} -E chdir ${PROJECT_SOURCE_DIR} sh -c
                  "$<TARGET_FILE:heartloop> render ${WORK}/coupled --frames 3 --field displacement --camera posterior --out ${WORK}/coupled_posterior && $<TARGET_FILE:heartloop> render ${WORK}/coupled --frames 3 --field calcium --colormap diverging --out ${WORK}/coupled_diverging")
