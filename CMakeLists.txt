@@ -50,6 +50,7 @@ endfunction()
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/app/version.h @ONLY)
 # The replay page, compiled in: the server reads no file to serve it.
 file(READ ${PROJECT_SOURCE_DIR}/assets/replay/index.html HEARTLOOP_REPLAY_PAGE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS assets/replay/index.html)
 configure_file(app/replay_page.h.in ${PROJECT_BINARY_DIR}/app/replay_page.h @ONLY)
 
 # ---- solver -----------------------------------------------------------------

@@ -98,11 +98,14 @@ namespace app
       Result
       run(std::function<Result()> job)
       {
-        std::packaged_task<Result()> task(std::move(job));
-        std::future<Result>          result = task.get_future();
+        // Shared: the render thread may still be leaving task() when the
+        // caller, woken by the future, returns.
+        auto task =
+          std::make_shared<std::packaged_task<Result()>>(std::move(job));
+        std::future<Result> result = task->get_future();
         {
           std::lock_guard<std::mutex> lock(mutex_);
-          jobs_.emplace_back([&task] { task(); });
+          jobs_.emplace_back([task] { (*task)(); });
         }
         wake_.notify_one();
         return result.get();
@@ -265,7 +268,10 @@ namespace app
     bool
     loopback_host(const std::string &host)
     {
-      const std::string name = host.substr(0, host.rfind(':'));
+      // "[::1]:8080", "[::1]", "127.0.0.1:8080", "localhost".
+      const std::string name = host.rfind('[', 0) == 0
+                                 ? host.substr(0, host.find(']') + 1)
+                                 : host.substr(0, host.find(':'));
       return name == "127.0.0.1" || name == "localhost" || name == "[::1]";
     }
 
@@ -394,14 +400,22 @@ namespace app
       std::cout << "replay: http://" << shown_host << ':' << port << "/"
                 << std::endl;
 
-      std::atomic<bool> signalled{false};
+      // The stopper calls stop() until listen has returned: httplib's stop()
+      // does nothing before the server runs, and a signal may come that early.
+      std::atomic<bool> signalled{false}, listen_done{false};
       std::thread       stopper([&] {
         int signal = 0;
         sigwait(&stop_signals, &signal);
         signalled = true;
-        server.stop();
+        while (!listen_done)
+          {
+            server.stop();
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          }
       });
       const bool        listened = server.listen_after_bind();
+      listen_done                = true;
+      const bool failed          = !listened && !signalled;
       if (!signalled)
         pthread_kill(stopper.native_handle(), SIGTERM); // wake it to end
       stopper.join();
@@ -409,7 +423,7 @@ namespace app
         session.reset();
         return 0;
       });
-      if (!listened && !signalled)
+      if (failed)
         {
           std::cerr << "heartloop: replay failed: the server stopped "
                        "listening\n";

@@ -89,8 +89,24 @@ namespace app
   {
     auto found = states_.find(frame);
     if (found == states_.end())
-      found = states_.emplace(frame, run_.state(frame)).first;
+      {
+        if (states_.size() >= kept_states)
+          {
+            states_.erase(recent_.back());
+            recent_.pop_back();
+          }
+        found = states_.emplace(frame, run_.state(frame)).first;
+      }
+    recent_.remove(frame);
+    recent_.push_front(frame);
     return found->second;
+  }
+
+  const SavedState *
+  ReplaySession::cached(const unsigned frame) const
+  {
+    const auto found = states_.find(frame);
+    return found == states_.end() ? nullptr : &found->second;
   }
 
   std::array<float, 2>
@@ -179,10 +195,12 @@ namespace app
   }
 
   void
-  ReplaySession::pv_loop_panel(const float width, const float height)
+  ReplaySession::pv_loop_panel(const float       width,
+                               const float       height,
+                               const SavedState *shown)
   {
     ImGui::Text("PV loops (LV orange, RV blue)");
-    if (!run_.has_trace())
+    if (!run_.has_trace() || run_.trace().size() == 0)
       {
         ImGui::TextWrapped("traces.csv is written at the end of the run.");
         return;
@@ -266,23 +284,50 @@ namespace app
                           ImDrawFlags_None,
                           1.5f);
       }
-    const std::size_t now = run_.sample_of(saved(view_.frame));
-    draw->AddCircleFilled(at(trace.states[now][CirculationState::V_LV],
-                             trace.pressures[now].p_LV),
-                          5.0f,
-                          colour(render::palette::orange));
-    draw->AddCircleFilled(at(trace.states[now][CirculationState::V_RV],
-                             trace.pressures[now].p_RV),
-                          5.0f,
-                          colour(render::palette::sky_blue));
+    // The marker: the trace's sample at the state's time (none if the
+    // trace has no such sample, e.g. traces.csv of another run).
+    std::size_t now = trace.size();
+    if (shown)
+      for (std::size_t k = 0; k < trace.size() && now == trace.size(); ++k)
+        if (trace.time[k] == shown->time)
+          now = k;
+    if (now < trace.size())
+      {
+        draw->AddCircleFilled(at(trace.states[now][CirculationState::V_LV],
+                                 trace.pressures[now].p_LV),
+                              5.0f,
+                              colour(render::palette::orange));
+        draw->AddCircleFilled(at(trace.states[now][CirculationState::V_RV],
+                                 trace.pressures[now].p_RV),
+                              5.0f,
+                              colour(render::palette::sky_blue));
+      }
     draw->PopClipRect();
   }
 
   void
-  ReplaySession::interface()
+  ReplaySession::ui_frame(const bool drawn)
+  {
+    canvas_.begin_frame();
+    try
+      {
+        interface(drawn);
+      }
+    catch (...)
+      {
+        canvas_.end_frame();
+        throw;
+      }
+  }
+
+  void
+  ReplaySession::interface(const bool drawn)
   {
     widgets_.clear();
-    const unsigned         last = run_.n_states() - 1;
+    // Input-only frames read no state: a drag along the timeline does not
+    // read every state it passes.
+    const SavedState *shown = drawn ? &saved(view_.frame) : cached(view_.frame);
+    const unsigned    last  = run_.n_states() - 1;
     const ImGuiWindowFlags fixed =
       ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
@@ -314,6 +359,11 @@ namespace app
         if (ImGui::Checkbox("field's own colour range", &view_.auto_range) &&
             !view_.auto_range)
           view_.range = data_range(saved(view_.frame), view_.field);
+        // A range the renderer accepts: max above min.
+        view_.range[1] =
+          std::max(view_.range[1],
+                   view_.range[0] +
+                     std::max(1e-6f, 1e-3f * std::abs(view_.range[0])));
         note("auto_range");
         if (!view_.auto_range)
           {
@@ -367,7 +417,8 @@ namespace app
                float(height_) - ImGui::GetCursorPosY() -
                  2.5f * ImGui::GetTextLineHeightWithSpacing());
     pv_loop_panel(float(panel_width_) - 2 * ImGui::GetStyle().WindowPadding.x,
-                  pv_height);
+                  pv_height,
+                  shown);
     ImGui::End();
 
     // The timeline, under the 3D view.
@@ -388,10 +439,13 @@ namespace app
       view_.frame = std::min(view_.frame + 1, last);
     note("step_forward");
     ImGui::SameLine();
-    ImGui::Text("t = %.0f ms   state %u of %u",
-                1e3 * saved(view_.frame).time,
-                view_.frame,
-                last);
+    if (shown)
+      ImGui::Text("t = %.0f ms   state %u of %u",
+                  1e3 * shown->time,
+                  view_.frame,
+                  last);
+    else
+      ImGui::Text("state %u of %u", view_.frame, last);
     int frame = static_cast<int>(view_.frame);
     ImGui::SetNextItemWidth(-1);
     if (ImGui::SliderInt("##timeline",
@@ -404,6 +458,17 @@ namespace app
     note("timeline");
     ImGui::End();
 
+    if (!error_.empty())
+      {
+        // What went wrong drawing the 3D view, where the view would be.
+        ImGui::SetNextWindowPos(ImVec2(float(panel_width_) + 20, 40));
+        ImGui::SetNextWindowSize(ImVec2(float(width_ - panel_width_) - 40, 0));
+        ImGui::Begin("error", nullptr, fixed | ImGuiWindowFlags_NoInputs);
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.1f, 0.1f, 1));
+        ImGui::TextWrapped("cannot draw this view: %s", error_.c_str());
+        ImGui::PopStyleColor();
+        ImGui::End();
+      }
     viewport_input();
   }
 
@@ -465,8 +530,20 @@ namespace app
     camera.zoom  = view_.zoom;
     style.camera = render::CameraPreset::custom;
 
-    cached_image_ = saved(view_.frame).render(view_.field, style, renderer_);
-    cached_key_   = key;
+    try
+      {
+        cached_image_ =
+          saved(view_.frame).render(view_.field, style, renderer_);
+        error_.clear();
+      }
+    catch (const std::exception &error)
+      {
+        // A state that cannot be read or drawn: say so in the interface,
+        // which stays usable (another state, field or range).
+        cached_image_ = render::Image(style.width, style.height);
+        error_        = error.what();
+      }
+    cached_key_ = key;
     return cached_image_;
   }
 
@@ -476,8 +553,7 @@ namespace app
     for (const render::InputEvent &event : events)
       {
         canvas_.feed(event);
-        canvas_.begin_frame();
-        interface();
+        ui_frame(false);
         canvas_.end_frame();
       }
     if (view_.playing)
@@ -489,8 +565,16 @@ namespace app
       std::copy(viewport.pixel(0, y),
                 viewport.pixel(0, y) + 4 * viewport.width,
                 background.pixel(panel_width_, y));
-    canvas_.begin_frame();
-    interface();
+    try
+      {
+        ui_frame(true);
+      }
+    catch (const std::exception &error)
+      {
+        // The state cannot be read: the frame says so.
+        error_ = error.what();
+        ui_frame(false);
+      }
     return canvas_.draw(background);
   }
 
@@ -562,6 +646,15 @@ namespace app
                                         ": not a string of up to 32 bytes");
           return in[name].get<std::string>();
         };
+        // The entries of each type; anything else is refused.
+        static const std::map<Type, std::vector<std::string>> keys = {
+          {Type::mouse_move, {"type", "x", "y"}},
+          {Type::mouse_down, {"type", "x", "y", "button"}},
+          {Type::mouse_up, {"type", "x", "y", "button"}},
+          {Type::wheel, {"type", "x", "y", "dy"}},
+          {Type::key_down, {"type", "key"}},
+          {Type::key_up, {"type", "key"}},
+          {Type::text, {"type", "text"}}};
         render::InputEvent event;
         const auto         type = in.contains("type") && in["type"].is_string()
                                     ? types.find(in["type"].get<std::string>())
@@ -571,10 +664,22 @@ namespace app
             at + ".type: expected mouse_move, mouse_down, mouse_up, wheel, "
                  "key_down, key_up or text");
         event.type = type->second;
+        for (const auto &entry : in.items())
+          {
+            const auto &known = keys.at(event.type);
+            if (std::find(known.begin(), known.end(), entry.key()) ==
+                known.end())
+              throw std::invalid_argument(at + "." + entry.key() +
+                                          ": not an entry of " +
+                                          in["type"].get<std::string>());
+          }
         switch (event.type)
           {
             case Type::mouse_down:
             case Type::mouse_up:
+              if (!in.contains("button") || !in["button"].is_number_integer())
+                throw std::invalid_argument(at + ".button: not 0 (left), 1 "
+                                                 "(right) or 2 (middle)");
               event.button = static_cast<int>(number("button", 0, 2));
               [[fallthrough]];
             case Type::mouse_move:

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <list>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,10 +36,10 @@ namespace app
   };
 
   /**
-   * One replay: a RunFolder, its saved states read on demand (and kept),
-   * the interface on a UiCanvas. next_frame() runs one ImGui frame per
-   * input event, so a press and a release in one batch still click, then
-   * draws. The same events give the same frames (the canvas's clock is
+   * One replay: a RunFolder, its saved states read on demand (the last
+   * kept_states kept), the interface on a UiCanvas. next_frame() runs one ImGui
+   * frame per input event, so a press and a release in one batch still click,
+   * then draws. The same events give the same frames (the canvas's clock is
    * frames, not wall time).
    */
   class ReplaySession
@@ -70,19 +71,29 @@ namespace app
     fields();
 
   private:
-    /// The ImGui calls of one frame; they change view_.
+    /// The ImGui calls of one frame; they change view_. Input-only frames
+    /// (@p drawn false) read no saved state.
     void
-    interface();
+    interface(bool drawn);
+
+    /// One ImGui frame of interface(); ended even when it throws.
+    void
+    ui_frame(bool drawn);
 
     void
-    pv_loop_panel(float width, float height);
+    pv_loop_panel(float width, float height, const SavedState *shown);
 
     /// Mouse and keys over the 3D view: orbit, pan, zoom, step.
     void
     viewport_input();
 
+    /// Saved state @p frame, read unless cached (least recently used out).
     const SavedState &
     saved(unsigned frame);
+
+    /// The cached state, or null.
+    const SavedState *
+    cached(unsigned frame) const;
 
     /// The 3D frame of the view at the viewport's size (cached).
     const render::Image &
@@ -102,7 +113,10 @@ namespace app
     render::UiCanvas                            canvas_;
     render::SurfaceRenderer                     renderer_;
     ReplayView                                  view_;
+    static constexpr std::size_t                kept_states = 16;
     std::map<unsigned, SavedState>              states_;
+    std::list<unsigned>                         recent_; ///< used last first
+    std::string                                 error_;  ///< of the last draw
     std::map<std::string, std::array<float, 4>> widgets_;
     std::string                                 cached_key_;
     render::Image                               cached_image_;

@@ -165,13 +165,14 @@ class DevTools:
             raise TestFailure(f"JavaScript {expression!r} threw: {result['exceptionDetails']}")
         return result["result"].get("value")
 
-    def mouse(self, kind, x, y, pressed=False):
-        """Dispatch one mouse event at page CSS pixel (x, y) with the left button."""
-        params = {"type": kind, "x": x, "y": y, "buttons": 1 if pressed else 0}
+    def mouse(self, kind, x, y, pressed=False, button="left"):
+        """Dispatch one mouse event at page CSS pixel (x, y) with the left (or right) button."""
+        mask = {"left": 1, "right": 2}[button]
+        params = {"type": kind, "x": x, "y": y, "buttons": mask if pressed else 0}
         if kind in ("mousePressed", "mouseReleased"):
-            params.update(button="left", clickCount=1)
+            params.update(button=button, clickCount=1)
         elif pressed:
-            params["button"] = "left"
+            params["button"] = button
         self.call("Input.dispatchMouseEvent", **params)
 
     def screenshot(self, clip):
@@ -313,9 +314,10 @@ def move_slider(cdp, geometry, widgets, count, state):
                   pressed=True)
         time.sleep(0.05)
     cdp.mouse("mouseReleased", *geometry.point(end_x, y + h / 2))
-    # "Proportionally": allow one frame (plus 5 %) for rounding and the knob's width.
+    # "Proportionally": within 0.75 of a state for rounding and the knob's width
+    # (the neighbouring states are off by 1 or more).
     expected = fraction * (n_frames - 1)
-    tolerance = 1 + 0.05 * n_frames
+    tolerance = 0.75
     return wait_for_frame(
         cdp, lambda c, s: c > count and s["frame"] != state["frame"]
         and abs(s["frame"] - expected) <= tolerance,
@@ -338,6 +340,25 @@ def switch_field(cdp, geometry, widgets, count, state):
         f"clicking 'field:{target}' did not switch the field from {state['field']!r}",
         CHANGE_TIMEOUT_S)
     return target, count, new_state
+
+
+def pan_with_right_drag(cdp, geometry, widgets, count, state):
+    """Right-drag over the 3D view (right of the controls, above the timeline): the camera pans."""
+    x, y, w, h = widget(widgets, "timeline")
+    start = (x + 0.5 * w, 0.5 * y)
+    cdp.mouse("mouseMoved", *geometry.point(*start))
+    cdp.mouse("mousePressed", *geometry.point(*start), pressed=True, button="right")
+    for i in range(1, 7):
+        cdp.mouse("mouseMoved", *geometry.point(start[0] + 8 * i, start[1] + 4 * i),
+                  pressed=True, button="right")
+        time.sleep(0.05)
+    cdp.mouse("mouseReleased", *geometry.point(start[0] + 48, start[1] + 24), button="right")
+    return wait_for_frame(
+        cdp, lambda c, s: c > count and s["camera"]["pan"] != state["camera"]["pan"]
+        and s["camera"]["azimuth"] == state["camera"]["azimuth"],
+        "a right-drag over the 3D view did not pan the camera (or it orbited: the page must "
+        "map the browser's buttons 0 left, 1 middle, 2 right to ImGui's 0 left, 1 right, 2 middle)",
+        CHANGE_TIMEOUT_S)
 
 
 def run_checks(server_url, devtools_port, shots):
@@ -365,6 +386,9 @@ def run_checks(server_url, devtools_port, shots):
         if shots["replay_field.png"] == shots["replay_slider.png"]:
             raise TestFailure(f"field {s1['field']} -> {target} but the picture did not change")
         print(f"browser: field {s1['field']} -> {s2['field']}")
+
+        count, s3 = pan_with_right_drag(cdp, geometry, widgets, count, s2)
+        print(f"browser: right drag panned the camera to {s3['camera']['pan']}")
     finally:
         cdp.ws.close()
 

@@ -46,10 +46,17 @@ TEST(TraceCsv, RoundTripIsExact)
       EXPECT_EQ(read.time[k], written.time[k]);
       for (unsigned i = 0; i < CirculationState::n_components; ++i)
         EXPECT_EQ(read.states[k][i], written.states[k][i]) << k << ' ' << i;
-      EXPECT_EQ(read.pressures[k].p_RA, written.pressures[k].p_RA);
-      EXPECT_EQ(read.pressures[k].p_RV, written.pressures[k].p_RV);
-      EXPECT_EQ(read.flows[k].Q_TV, written.flows[k].Q_TV);
-      EXPECT_EQ(read.flows[k].Q_PV, written.flows[k].Q_PV);
+      const auto &p = read.pressures[k], &q = written.pressures[k];
+      const auto &f = read.flows[k], &g = written.flows[k];
+      EXPECT_EQ(p.p_LA, q.p_LA);
+      EXPECT_EQ(p.p_LV, q.p_LV);
+      EXPECT_EQ(p.p_RA, q.p_RA);
+      EXPECT_EQ(p.p_RV, q.p_RV);
+      EXPECT_EQ(f.Q_MV, g.Q_MV);
+      EXPECT_EQ(f.Q_AV, g.Q_AV);
+      EXPECT_TRUE(std::signbit(f.Q_AV)) << "-0 keeps its sign";
+      EXPECT_EQ(f.Q_TV, g.Q_TV);
+      EXPECT_EQ(f.Q_PV, g.Q_PV);
     }
 }
 

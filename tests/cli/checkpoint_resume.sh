@@ -3,7 +3,8 @@
 #  1. a reference run with a checkpoint every 2 steps;
 #  2. a crash after the checkpoint of step 2 (its folder with the later
 #     checkpoints and the records removed), resumed: traces.csv,
-#     wall_traces.csv and final_state.json byte for byte as the reference;
+#     wall_traces.csv, final_state.json and the saved states (surface VTUs)
+#     byte for byte as the reference, which heartloop render draws again;
 #  3. (RANKS = 1) SIGTERM during the run: the step finishes, a checkpoint is
 #     written, exit 3; resumed: the rows up to the interrupt byte for byte,
 #     the later ones within 1e-6 (the resumed run sets up fresh
@@ -51,6 +52,18 @@ for file in traces.csv wall_traces.csv final_state.json; do
   cmp -s "$work/reference/$file" "$work/crashed/$file" || fail "$file differs after resuming from step 2"
 done
 echo "resumed from step 2: traces.csv, wall_traces.csv, final_state.json identical"
+# The saved states too (those after step 2 were written by the resumed run),
+# and heartloop render reads them back.
+n=0
+for file in "$work"/reference/vtu/*_surface_*.vtu; do
+  cmp -s "$file" "$work/crashed/vtu/$(basename "$file")" || fail "$(basename "$file") differs after resuming"
+  n=$((n + 1))
+done
+[ $n -eq 14 ] || fail "expected 14 saved-state surfaces (7 outputs), found $n"
+"$heartloop" render "$work/reference" --field S_ff --out "$work/rendered" > "$work/render.log" 2>&1 \
+  || fail "heartloop render of the $ranks-rank run failed: $(tail -3 "$work/render.log")"
+[ -f "$work/rendered/S_ff_0006.png" ] || fail "heartloop render wrote no S_ff_0006.png"
+echo "saved states identical after resuming; rendered again from the $ranks-rank run"
 
 [ "$ranks" -gt 1 ] && exit 0
 

@@ -64,13 +64,19 @@ def main():
                            (b'{"events": [{"type": "mouse_move", "x": 1e9, "y": 0}]}',
                             "an out-of-range coordinate"),
                            (b'{"events": [{"type": "key_down", "key": "' + b"k" * 100 + b'"}]}',
-                            "an overlong key")]:
+                            "an overlong key"),
+                           (b'{"events": [{"type": "mouse_move", "x": 1, "y": 2, "z": 3}]}',
+                            "an unknown entry of an event"),
+                           (b'{"events": [{"type": "mouse_down", "x": 1, "y": 2, "button": 1.5}]}',
+                            "a fractional button")]:
             status, _, answer = request(port, "POST", "/frame", body)
             check(status == 400 and b"bad request" in answer, "400 for " + what)
         status, _, _ = request(port, "POST", "/frame", b" " * (512 * 1024))
         check(status == 413, "413 for a body over 256 KiB")
         status, _, _ = request(port, "GET", "/state", host="attacker.example:80")
         check(status == 403, "403 for a foreign Host (DNS rebinding)")
+        status, _, _ = request(port, "GET", "/state", host="localhost")
+        check(status == 200, "200 for Host: localhost")
         for path in ["/scene.resolved.prm", "/vtu/mechanics_surface_0000.vtu",
                      "/../../etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/index.html?x=../.."]:
             status, _, _ = request(port, "GET", path)
