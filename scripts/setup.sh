@@ -16,7 +16,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   ffmpeg                              # heartloop movie (MP4 of the frames)
   libcpp-httplib-dev                  # heartloop replay (the local web server)
-  chromium                            # the replay's browser test (headless)
+  chromium python3                     # the replay's browser and server tests
   libgtest-dev libbenchmark-dev clang-format
 )
 
