@@ -10,6 +10,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace app
@@ -133,6 +135,42 @@ namespace app
     }
   } // namespace
 
+  namespace
+  {
+    constexpr std::array<float, 2> potential_range{{-90.0f, 40.0f}}; // mV
+    constexpr std::array<float, 2> calcium_range{{0.0f, 1.2f}};      // uM
+  } // namespace
+
+  std::array<float, 2>
+  own_colour_range(const solver::geometry::BoundarySurface &surface,
+                   const std::string                       &field)
+  {
+    if (field == "potential")
+      return potential_range;
+    if (field == "calcium")
+      return calcium_range;
+    if (field == "fibers")
+      {
+        const float limit = render::FiberGlyphs().helix_angle_limit;
+        return {{-limit, limit}};
+      }
+    const bool   stress    = field != "displacement";
+    const double scale     = stress ? 1e-3 : picture_scale;
+    const auto  &values    = surface.point_fields.at(stress ? field : "|d|");
+    const auto [low, high] = std::minmax_element(values.begin(), values.end());
+    if (!stress)
+      {
+        const float from = static_cast<float>(scale * *low);
+        const float to   = static_cast<float>(scale * *high);
+        return {{from, to > from ? to : from + 1.0f}};
+      }
+    // Diverging: symmetric about 0, as the renderer draws it.
+    const float bound =
+      static_cast<float>(scale * std::max(std::abs(*low), std::abs(*high)));
+    return bound > 0 ? std::array<float, 2>{{-bound, bound}}
+                     : std::array<float, 2>{{-1.0f, 1.0f}};
+  }
+
   render::Image
   render_ep_frame(const solver::geometry::BoundarySurface &surface,
                   const std::string                       &field,
@@ -150,7 +188,11 @@ namespace app
           styled_view(style,
                       mesh,
                       std::string("Transmembrane potential, ") + when);
-        colour(view, style, render::ColormapKind::sequential, -90.0f, 40.0f);
+        colour(view,
+               style,
+               render::ColormapKind::sequential,
+               potential_range[0],
+               potential_range[1]);
         return renderer.render(mesh, view);
       }
     if (field != "calcium")
@@ -162,7 +204,11 @@ namespace app
       scalar_surface(in_uM, "Ca_i", "Ca_i", "uM");
     render::View3D view =
       styled_view(style, mesh, std::string("Intracellular calcium, ") + when);
-    colour(view, style, render::ColormapKind::sequential, 0.0f, 1.2f);
+    colour(view,
+           style,
+           render::ColormapKind::sequential,
+           calcium_range[0],
+           calcium_range[1]);
     return renderer.render(mesh, view);
   }
 

@@ -75,6 +75,15 @@ namespace app
     const solver::mechanics::MechanicsSolver              &solver,
     const solver::fibers::FiberField                      *fibers);
 
+  /// The colour range frame @p field draws by itself, in the frame's unit:
+  /// fixed for potential (mV), calcium (uM) and the fibers' helix angle
+  /// (deg); the data range of |d| (mm); symmetric about 0 for the stresses
+  /// (kPa). A field still constant gets a unit range. @p surface is the EP
+  /// surface for ep_frame_fields(), the mechanics surface otherwise.
+  std::array<float, 2>
+  own_colour_range(const solver::geometry::BoundarySurface &surface,
+                   const std::string                       &field);
+
   /// Frame @p field (of ep_frame_fields()) of an EP surface at @p time_ms.
   render::Image
   render_ep_frame(const solver::geometry::BoundarySurface &surface,

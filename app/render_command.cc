@@ -201,8 +201,7 @@ namespace app
                     figure.height         = style.height;
                     render::write_png(file, plotter.render(figure));
                   }
-                else if (field != "fibers" ||
-                         state.mechanics.point_fields.count("f_x"))
+                else if (field != "fibers" || state.has_fibers())
                   render::write_png(file, state.render(field, style, renderer));
               }
           }

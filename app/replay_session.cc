@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace app
@@ -107,30 +108,6 @@ namespace app
   {
     const auto found = states_.find(frame);
     return found == states_.end() ? nullptr : &found->second;
-  }
-
-  std::array<float, 2>
-  ReplaySession::data_range(const SavedState  &state,
-                            const std::string &field) const
-  {
-    if (field == "potential")
-      return {{-90.0f, 40.0f}};
-    if (field == "calcium")
-      return {{0.0f, 1.2f}};
-    if (field == "fibers")
-      return {{-90.0f, 90.0f}};
-    const bool   stress = field != "displacement";
-    const double scale  = stress ? 1e-3 : picture_scale;
-    const auto  &values =
-      state.mechanics.point_fields.at(stress ? field : std::string("|d|"));
-    const auto [low, high] = std::minmax_element(values.begin(), values.end());
-    if (!stress)
-      return {
-        {static_cast<float>(scale * *low), static_cast<float>(scale * *high)}};
-    // Diverging: symmetric about 0, as the frames draw it.
-    const float bound =
-      static_cast<float>(scale * std::max(std::abs(*low), std::abs(*high)));
-    return {{-bound, bound}};
   }
 
   void
@@ -286,19 +263,16 @@ namespace app
       }
     // The marker: the trace's sample at the state's time (none if the
     // trace has no such sample, e.g. traces.csv of another run).
-    std::size_t now = trace.size();
-    if (shown)
-      for (std::size_t k = 0; k < trace.size() && now == trace.size(); ++k)
-        if (trace.time[k] == shown->time)
-          now = k;
-    if (now < trace.size())
+    const std::optional<std::size_t> now =
+      shown ? run_.find_sample(shown->time) : std::nullopt;
+    if (now)
       {
-        draw->AddCircleFilled(at(trace.states[now][CirculationState::V_LV],
-                                 trace.pressures[now].p_LV),
+        draw->AddCircleFilled(at(trace.states[*now][CirculationState::V_LV],
+                                 trace.pressures[*now].p_LV),
                               5.0f,
                               colour(render::palette::orange));
-        draw->AddCircleFilled(at(trace.states[now][CirculationState::V_RV],
-                                 trace.pressures[now].p_RV),
+        draw->AddCircleFilled(at(trace.states[*now][CirculationState::V_RV],
+                                 trace.pressures[*now].p_RV),
                               5.0f,
                               colour(render::palette::sky_blue));
       }
@@ -358,7 +332,11 @@ namespace app
       {
         if (ImGui::Checkbox("field's own colour range", &view_.auto_range) &&
             !view_.auto_range)
-          view_.range = data_range(saved(view_.frame), view_.field);
+          {
+            const SavedState &state = saved(view_.frame);
+            view_.range =
+              own_colour_range(state.surface(view_.field), view_.field);
+          }
         // A range the renderer accepts: max above min.
         view_.range[1] =
           std::max(view_.range[1],

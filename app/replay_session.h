@@ -99,10 +99,6 @@ namespace app
     const render::Image &
     viewport_image();
 
-    /// The colour range the field's frame would use by itself.
-    std::array<float, 2>
-    data_range(const SavedState &state, const std::string &field) const;
-
     void
     note(const std::string &widget);
 

@@ -36,10 +36,9 @@ namespace app
     coupled_time_.time_step =
       parameters_.coupling.time_step(parameters_.electrophysiology.time_step);
 
-    while (
-      fs::is_regular_file(folder / "vtu" /
-                          ("mechanics_surface_" +
-                           SavedState{n_states_, 0, 0, {}, {}}.tag() + ".vtu")))
+    while (fs::is_regular_file(
+      folder / "vtu" /
+      ("mechanics_surface_" + SavedState::tag(n_states_) + ".vtu")))
       ++n_states_;
     if (n_states_ == 0)
       throw InputError((folder / "vtu").string(),
@@ -66,16 +65,24 @@ namespace app
     return SavedState::read(folder_, frame);
   }
 
+  std::optional<std::size_t>
+  RunFolder::find_sample(const double time) const
+  {
+    if (trace_)
+      for (std::size_t k = 0; k < trace_->size(); ++k)
+        if (trace_->time[k] == time)
+          return k;
+    return std::nullopt;
+  }
+
   std::size_t
   RunFolder::sample_of(const SavedState &state) const
   {
     if (!trace_)
       throw std::runtime_error((folder_ / "traces.csv").string() +
                                ": missing (the run has not finished)");
-    const auto &time = trace_->time;
-    for (std::size_t k = 0; k < time.size(); ++k)
-      if (time[k] == state.time)
-        return k;
+    if (const auto sample = find_sample(state.time))
+      return *sample;
     throw std::runtime_error(
       (folder_ / "traces.csv").string() + ": no sample at t = " +
       std::to_string(state.time) + " s (state " + state.tag() + ")");

@@ -59,6 +59,10 @@ namespace app
       return *trace_;
     }
 
+    /// The sample of the trace at exactly @p time [s], if there is one.
+    std::optional<std::size_t>
+    find_sample(double time) const;
+
     /// The sample of the trace at the state's time. Throws
     /// std::runtime_error if the trace has none.
     std::size_t

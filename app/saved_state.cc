@@ -70,7 +70,7 @@ namespace app
   } // namespace
 
   std::string
-  SavedState::tag() const
+  SavedState::tag(const unsigned frame)
   {
     char tag[16];
     std::snprintf(tag, sizeof tag, "%04u", frame);
@@ -122,15 +122,24 @@ namespace app
     return state;
   }
 
+  const solver::geometry::BoundarySurface &
+  SavedState::surface(const std::string &field) const
+  {
+    const auto &ep_fields = ep_frame_fields();
+    return std::find(ep_fields.begin(), ep_fields.end(), field) !=
+               ep_fields.end()
+             ? ep
+             : mechanics;
+  }
+
   render::Image
   SavedState::render(const std::string       &field,
                      const FrameStyle        &style,
                      render::SurfaceRenderer &renderer) const
   {
-    const auto &ep_fields = ep_frame_fields();
-    if (std::find(ep_fields.begin(), ep_fields.end(), field) != ep_fields.end())
+    if (&surface(field) == &ep)
       return render_ep_frame(ep, field, 1e3 * ep_time, style, renderer);
-    if (field == "fibers" && !mechanics.point_fields.count("f_x"))
+    if (field == "fibers" && !has_fibers())
       throw std::runtime_error("state " + tag() + " has no fibers");
     return render_mechanics_frame(mechanics, field, when(), style, renderer);
   }
@@ -141,7 +150,7 @@ namespace app
                            const fs::path          &folder) const
   {
     for (const std::string &field : fields())
-      if (field != "fibers" || mechanics.point_fields.count("f_x"))
+      if (field != "fibers" || has_fibers())
         render::write_png(folder / (field + "_" + tag() + ".png"),
                           render(field, style, renderer));
   }

@@ -30,7 +30,25 @@ namespace app
 
     /// "NNNN", as in the file names.
     std::string
-    tag() const;
+    tag() const
+    {
+      return tag(frame);
+    }
+
+    static std::string
+    tag(unsigned frame);
+
+    /// The surface frames of @p field are drawn on: ep for
+    /// ep_frame_fields(), mechanics otherwise.
+    const solver::geometry::BoundarySurface &
+    surface(const std::string &field) const;
+
+    /// Whether the mechanics surface has F f0 (the fibers frame).
+    bool
+    has_fibers() const
+    {
+      return mechanics.point_fields.count("f_x") > 0;
+    }
 
     /// "t = 30 ms", the end of the frames' titles.
     std::string
