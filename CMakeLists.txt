@@ -47,11 +47,6 @@ function(heartloop_setup_plain_target target)
     $<$<CONFIG:Release>:-O2 -DNDEBUG> $<$<CONFIG:Debug>:-O0 -g>)
 endfunction()
 
-configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/app/version.h @ONLY)
-# The replay page, compiled in: the server reads no file to serve it.
-file(READ ${PROJECT_SOURCE_DIR}/assets/replay/index.html HEARTLOOP_REPLAY_PAGE)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS assets/replay/index.html)
-configure_file(app/replay_page.h.in ${PROJECT_BINARY_DIR}/app/replay_page.h @ONLY)
 
 # ---- solver -----------------------------------------------------------------
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
@@ -134,17 +129,18 @@ heartloop_setup_dealii_target(heartloop_fibers)
 target_link_libraries(heartloop_fibers heartloop_geometry heartloop_core)
 
 add_library(heartloop_ep STATIC
+  solver/ep/ep_run_parameters.cc
   solver/ep/monodomain_parameters.cc
   solver/ep/monodomain_solver.cc
-  solver/ep/niederer_benchmark.cc)
+  solver/ep/prepaced_cell.cc)
 heartloop_setup_dealii_target(heartloop_ep)
 target_link_libraries(heartloop_ep heartloop_ionic heartloop_fibers heartloop_geometry heartloop_core)
 
 # Land et al. 2015 mechanics benchmark: beam and ellipsoid meshes, fibers, probes.
 # The benchmark driver (land2015_benchmark.cc) runs the mechanics solver.
 add_library(heartloop_land2015 STATIC
-  solver/mechanics/land2015_problems.cc
-  solver/mechanics/land2015_benchmark.cc)
+  solver/verification/land2015_problems.cc
+  solver/verification/land2015_benchmark.cc)
 heartloop_setup_dealii_target(heartloop_land2015)
 target_link_libraries(heartloop_land2015 heartloop_mechanics heartloop_core)
 
@@ -178,72 +174,48 @@ add_library(heartloop_coupling STATIC
   solver/coupling/coupling_parameters.cc
   solver/coupling/deformation_recovery.cc
   solver/coupling/electromechanics.cc
+  solver/coupling/model_parameters.cc
   solver/coupling/point_transfer.cc
   solver/coupling/reference_configuration.cc
   solver/coupling/volume_constrained_mechanics.cc)
 heartloop_setup_dealii_target(heartloop_coupling)
 target_link_libraries(heartloop_coupling heartloop_mechanics heartloop_ep heartloop_activation
-  heartloop_circulation heartloop_geometry heartloop_core)
+  heartloop_circulation heartloop_fibers heartloop_geometry heartloop_core)
+
+# The community benchmarks, driven from outside the physics modules: Niederer
+# et al. 2011 (EP) and Land et al. 2015 (mechanics: beam and ellipsoid meshes,
+# fibers, probes, driver).
+add_library(heartloop_verification STATIC
+  solver/verification/niederer_benchmark.cc
+  solver/verification/land2015_problems.cc
+  solver/verification/land2015_benchmark.cc)
+heartloop_setup_dealii_target(heartloop_verification)
+target_link_libraries(heartloop_verification heartloop_mechanics heartloop_ep heartloop_core)
 
 # ---- render (no solver, no deal.II) -----------------------------------------
-add_library(heartloop_render STATIC
+# core: figures, colormaps, cameras, surfaces as plain data; no OpenGL.
+add_library(heartloop_render_core STATIC
   render/core/axis_ticks.cc
-  render/compare/image_comparison.cc
-  render/backends/png_file.cc
-  render/backends/osmesa_context.cc
+  render/core/colormap.cc
+  render/core/scene3d.cc
+  render/compare/image_comparison.cc)
+heartloop_setup_plain_target(heartloop_render_core)
+
+# backends: OSMesa, Dear ImGui's OpenGL2 backend, PNG files.
+add_library(heartloop_render STATIC
   render/backends/figure_renderer.cc
-  render/scene3d/colormap.cc
   render/backends/imgui_overlay.cc
-  render/backends/ui_canvas.cc
-  render/scene3d/scene3d.cc
-  render/scene3d/surface_renderer.cc)
+  render/backends/osmesa_context.cc
+  render/backends/png_file.cc
+  render/backends/surface_renderer.cc
+  render/backends/ui_canvas.cc)
 heartloop_setup_plain_target(heartloop_render)
-target_link_libraries(heartloop_render PUBLIC PkgConfig::OSMESA PkgConfig::IMGUI PNG::PNG)
+target_link_libraries(heartloop_render PUBLIC heartloop_render_core PkgConfig::OSMESA
+  PkgConfig::IMGUI PNG::PNG)
 target_include_directories(heartloop_render PRIVATE /usr/include/imgui)
 
-# ---- app --------------------------------------------------------------------
-add_library(heartloop_app STATIC
-  app/circulation_outputs.cc
-  app/wall_outputs.cc
-  app/circulation_plots.cc
-  app/compare_command.cc
-  app/coupled_checkpoint.cc
-  app/coupled_run.cc
-  app/ep_command.cc
-  app/ep_parameters.cc
-  app/field_frames.cc
-  app/limit_cycle_run.cc
-  app/study_command.cc
-  app/fibers_command.cc
-  app/heartloop_parameters.cc
-  app/land2015_command.cc
-  app/mechanics_command.cc
-  app/mechanics_run_parameters.cc
-  app/mesh_command.cc
-  app/movie_command.cc
-  app/niederer_command.cc
-  app/params_command.cc
-  app/render_command.cc
-  app/replay_command.cc
-  app/replay_session.cc
-  app/run_folder.cc
-  app/saved_state.cc
-  app/run_command.cc
-  app/scene_loading.cc
-  app/signal_flag.cc
-  app/size_option.cc
-  app/surface_figures.cc)
-heartloop_setup_dealii_target(heartloop_app)
-target_include_directories(heartloop_app PRIVATE /usr/include/imgui)
-target_link_libraries(heartloop_app
-  heartloop_circulation heartloop_geometry heartloop_fibers heartloop_ep heartloop_mechanics heartloop_land2015
-  heartloop_coupling heartloop_activation heartloop_analysis heartloop_wall_analysis heartloop_render CLI11::CLI11
-  PkgConfig::HTTPLIB
-  nlohmann_json::nlohmann_json)
-
-add_executable(heartloop app/main.cc)
-heartloop_setup_dealii_target(heartloop)
-target_link_libraries(heartloop heartloop_app)
+# ---- app: rooms with one-way links (app/CMakeLists.txt) ----------------------
+add_subdirectory(app)
 
 # clang-format over the sources: `cmake --build build --target indent`.
 find_program(CLANG_FORMAT clang-format)

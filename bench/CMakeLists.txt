@@ -16,7 +16,7 @@ target_link_libraries(heartloop_ionic_benchmarks heartloop_ionic benchmark::benc
 # ./build/bench/monodomain_benchmark (or under mpirun -np 2).
 add_executable(monodomain_benchmark monodomain_benchmark.cc)
 heartloop_setup_dealii_target(monodomain_benchmark)
-target_link_libraries(monodomain_benchmark heartloop_ep benchmark::benchmark)
+target_link_libraries(monodomain_benchmark heartloop_verification benchmark::benchmark)
 
 # RDQ18-ANN forward Euler steps on 100k points:
 # ./build/bench/heartloop_activation_benchmarks

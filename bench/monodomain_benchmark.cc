@@ -3,7 +3,7 @@
 // Also whole Niederer runs at dt = 0.05 ms (dx 0.5 and 0.2 mm). Runs on the
 // ranks it is started on (its own main initializes MPI).
 #include "solver/ep/monodomain_solver.h"
-#include "solver/ep/niederer_benchmark.h"
+#include "solver/verification/niederer_benchmark.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>

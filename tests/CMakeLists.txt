@@ -88,12 +88,12 @@ set_tests_properties(fibers.mpi_two_ranks PROPERTIES LABELS "unit;mpi"
 
 heartloop_unit_test(monodomain_tests MPI
   SOURCES ep/monodomain_test.cc
-  LIBRARIES heartloop_ep)
+  LIBRARIES heartloop_verification)
 
 # The coarsest Niederer slab on two MPI ranks against each rank alone.
 add_executable(monodomain_mpi_tests ep/monodomain_mpi_test.cc support/mpi_test_main.cc)
 heartloop_setup_dealii_target(monodomain_mpi_tests)
-target_link_libraries(monodomain_mpi_tests heartloop_ep GTest::gtest)
+target_link_libraries(monodomain_mpi_tests heartloop_verification GTest::gtest)
 add_test(NAME monodomain.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:monodomain_mpi_tests>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -103,7 +103,7 @@ set_tests_properties(monodomain.two_ranks PROPERTIES LABELS "unit;mpi"
 # Land 2015 benchmark geometry, fibers and probes; the same on two ranks.
 heartloop_unit_test(land2015_geometry_tests MPI
   SOURCES mechanics/land2015_test.cc
-  LIBRARIES heartloop_land2015)
+  LIBRARIES heartloop_verification)
 add_test(NAME land2015_geometry.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:land2015_geometry_tests>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -120,14 +120,14 @@ set_tests_properties(mechanics_solver.two_ranks PROPERTIES LABELS "unit;mpi"
 
 heartloop_unit_test(coupling_tests MPI
   SOURCES coupling/volume_constraint_test.cc coupling/deformation_recovery_test.cc
-  LIBRARIES heartloop_coupling heartloop_land2015)
+  LIBRARIES heartloop_coupling heartloop_verification)
 add_test(NAME coupling.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:coupling_tests>)
 set_tests_properties(coupling.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 heartloop_unit_test(electromechanics_tests MPI
   SOURCES coupling/electromechanics_test.cc coupling/reference_configuration_test.cc
-  LIBRARIES heartloop_app)
+  LIBRARIES heartloop_coupling)
 add_test(NAME electromechanics.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:electromechanics_tests>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -138,7 +138,7 @@ set_tests_properties(electromechanics.two_ranks PROPERTIES LABELS "unit;mpi"
 # same on two ranks, where it also compares all ranks against one.
 heartloop_unit_test(land2015_benchmark_tests MPI
   SOURCES mechanics/land2015_benchmark_test.cc
-  LIBRARIES heartloop_land2015 heartloop_mechanics)
+  LIBRARIES heartloop_verification heartloop_mechanics)
 add_test(NAME land2015_benchmark.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:land2015_benchmark_tests>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -15,7 +15,7 @@ namespace solver::activation
    *   \end{cases}
    * \f]
    * the demo transient of the RDQ18 reference code (GitHub
-   * FrancescoRegazzoni/cardiac-activation-ann; models.md Sec. 3.1).
+   * FrancescoRegazzoni/cardiac-activation-ann).
    * \f$\beta\f$ is the value of \f$e^{-t/\tau_1} - e^{-t/\tau_2}\f$ at its
    * only extremum \f$t^* = \frac{\tau_1\tau_2}{\tau_2-\tau_1}
    * \ln(\tau_2/\tau_1)\f$, so the peak is exactly \f$c_{max}\f$ at \f$t_0 +

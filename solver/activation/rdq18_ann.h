@@ -1,6 +1,8 @@
 // The RDQ18-ANN active force model of Regazzoni, Dede', Quarteroni (CMAME
 // 2020): a two-state neural-network ODE surrogate of the RDQ18 sarcomere
-// model, with its published weights read from CSV files (models.md Sec. 3.1).
+// model, with its published weights read from CSV files (GitHub
+// FrancescoRegazzoni/cardiac-activation-ann; paper Sec. 2.2.2;
+// docs/activation.md).
 #pragma once
 
 #include <array>

@@ -1,5 +1,6 @@
 // Time-varying elastance of a heart chamber with cosine activation
-// (Regazzoni et al. 2022; reference/models.md Sec. 1.3).
+// (Regazzoni et al. 2022, J Comput Phys; paper Sec. 2.2.4;
+// docs/circulation.md).
 #pragma once
 
 namespace solver::circulation

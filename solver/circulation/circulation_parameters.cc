@@ -1,6 +1,7 @@
 // Declaration and parsing of the "circulation" subsection. Defaults: paper
-// Table A.2; 0D ventricles: reference/models.md Sec. 1.5 set (b); initial
-// state: reference/models.md Sec. 1.6 (the authors' code defaults).
+// Table A.2; 0D ventricles: the parameter table of Regazzoni et al. 2022,
+// J Comput Phys; initial state: the defaults of the authors' code (GitHub
+// FrancescoRegazzoni/cardioemulator, example/circulation_closed_loop.py).
 #include "solver/circulation/circulation_parameters.h"
 
 #include "solver/core/input_error.h"

@@ -22,8 +22,8 @@ namespace solver::circulation
   /**
    * Parameters of the closed-loop circulation. The defaults are the paper's
    * Table A.2 (Piersanti et al. 2022); the 0D ventricles, which the paper
-   * replaces by the 3D model, default to set (b) of reference/models.md
-   * Sec. 1.5 (Regazzoni et al. 2022).
+   * replaces by the 3D model, default to the parameter table of Regazzoni
+   * et al. 2022, J Comput Phys.
    */
   struct CirculationParameters
   {

@@ -1,6 +1,6 @@
 // The closed-loop 0D circulation: right-hand side, RK4 step, invariants
-// (Piersanti et al. 2022, Sec. 2.2.4; Regazzoni et al. 2022;
-// reference/models.md Sec. 1.2).
+// (Piersanti et al. 2022, Sec. 2.2.4; Regazzoni et al. 2022, J Comput Phys;
+// docs/circulation.md).
 #pragma once
 
 #include "solver/circulation/chamber_elastance.h"

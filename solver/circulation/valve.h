@@ -1,5 +1,5 @@
-// Heart valves as non-ideal diodes (Regazzoni et al. 2022;
-// reference/models.md Sec. 1.4).
+// Heart valves as non-ideal diodes (Regazzoni et al. 2022, J Comput Phys;
+// paper Sec. 2.2.4; docs/circulation.md).
 #pragma once
 
 namespace solver::circulation

@@ -1,7 +1,7 @@
 // A 0D emulator of a ventricle built from the pressure-volume samples of
-// 3D-0D heartbeats (Regazzoni & Quarteroni 2021; models.md Sec. 5.1): it
-// stands in for the 3D ventricle while the circulation runs to its limit
-// cycle (paper Sec. 3.3, the 3D-0D-3D procedure).
+// 3D-0D heartbeats (Regazzoni & Quarteroni 2021, Comput Biol Med;
+// docs/coupling.md): it stands in for the 3D ventricle while the circulation
+// runs to its limit cycle (paper Sec. 3.3, the 3D-0D-3D procedure).
 #pragma once
 
 #include "solver/circulation/ventricle_model.h"

@@ -41,7 +41,8 @@ namespace solver::coupling
     /// mesh, nested in it.
     const fibers::FiberField &mechanics_fibers;
     const fibers::FiberField &ep_fibers;
-    /// Cavities of the mechanics mesh (lids from the base, models.md 6.2).
+    /// Cavities of the mechanics mesh (lids from the base, paper Sec. 2.2.4;
+    /// docs/geometry.md).
     geometry::CavityVolume lv_cavity, rv_cavity;
     /// The cells' initial state (single-cell prepacing, paper Sec. 3.3).
     std::optional<ep::Ttp06State> cell_state;

@@ -33,7 +33,7 @@ namespace solver::ep
 
   /**
    * Solves the monodomain equation on the reference configuration
-   * \f$\Omega_0\f$ (paper eq. (EP1), models.md Sec. 7)
+   * \f$\Omega_0\f$ (paper eq. (EP1); Regazzoni et al. 2022, J Comput Phys)
    * \f[ J\chi\Big(C_m\frac{\partial u}{\partial t}+I_{ion}(u,\mathbf w)\Big)
    *     -\nabla\cdot\big(J\mathbf F^{-1}\mathbf D\mathbf F^{-T}\nabla u\big)
    *     = J I_{app}, \qquad

@@ -1,7 +1,8 @@
-// The ten Tusscher-Panfilov 2006 epicardial cell (reference/models.md Sec. 2):
-// state, currents, one semi-implicit time step, a single-cell driver. The
-// equations are written once, as templates in internal::Ttp06Equations, and
-// shared with the vectorized Ttp06Kernel. Plain C++17.
+// The ten Tusscher-Panfilov 2006 epicardial cell (Am J Physiol; CellML PMR
+// workspace 604; paper Sec. 2.2.1; docs/ionic-model.md): state, currents,
+// one semi-implicit time step, a single-cell driver. The equations are
+// written once, as templates in internal::Ttp06Equations, and shared with
+// the vectorized Ttp06Kernel. Plain C++17.
 #pragma once
 
 #include "solver/ep/ttp06_parameters.h"
@@ -15,7 +16,7 @@ namespace solver::ep
 {
   /**
    * The 19 TTP06 state variables, V included, in the order and units of
-   * ttp06_variables() (models.md Sec. 2.1). Index with the named indices:
+   * ttp06_variables() (CellML PMR workspace 604). Index with the named indices:
    * `state[Ttp06State::Ca_i]`.
    */
   struct Ttp06State
@@ -46,7 +47,7 @@ namespace solver::ep
 
     std::array<double, n_ttp06_variables> y;
 
-    /// The standard epicardial initial state (CellML, models.md Sec. 2.1).
+    /// The standard epicardial initial state (CellML PMR workspace 604).
     static Ttp06State
     initial();
 
@@ -63,7 +64,7 @@ namespace solver::ep
     }
   };
 
-  /// The twelve membrane currents [pA/pF] (models.md Sec. 2.3).
+  /// The twelve membrane currents [pA/pF] (ten Tusscher & Panfilov 2006).
   template <typename Number = double>
   struct Ttp06Currents
   {
@@ -163,7 +164,7 @@ namespace solver::ep
         return t;
       }
 
-      /// The currents at (V, w), models.md Sec. 2.3; V = y[V].
+      /// The currents at (V, w), ten Tusscher & Panfilov 2006; V = y[V].
       static Ttp06Currents<Number>
       currents(const Ttp06Coefficients &c,
                const State             &y,
@@ -218,7 +219,7 @@ namespace solver::ep
       }
 
       /**
-       * Rush-Larsen update (models.md 2.4) over a step of @p x = dt/tau:
+       * Rush-Larsen update (docs/ionic-model.md) over a step of @p x = dt/tau:
        * y_inf + (y - y_inf) e^{-x}, evaluated as y e^{-x} + y_inf (1 - e^{-x})
        * with 1 - e^{-x} = -expm1(-x). Both terms are >= 0, so the result has
        * the relative accuracy of exp/expm1 even when y_inf >> y^{n+1} (j and
@@ -234,10 +235,11 @@ namespace solver::ep
 
       /**
        * One step of the semi-implicit splitting used by the monodomain IMEX
-       * scheme, with V = y[V] = V^n frozen: the gates by Rush-Larsen
-       * (models.md 2.4), R' by the exponential form, the concentrations by
-       * forward Euler with the currents at (V^n, w^n) (models.md 2.5). V is
-       * not changed. @p I_stim [pA/pF] enters dK_i/dt as in CellML.
+       * scheme, with V = y[V] = V^n frozen: the gates by Rush-Larsen, R' by
+       * the exponential form, the concentrations by forward Euler with the
+       * currents at (V^n, w^n) (ten Tusscher & Panfilov 2006;
+       * docs/ionic-model.md). V is not changed. @p I_stim [pA/pF] enters
+       * dK_i/dt as in CellML.
        * @return I_ion(V^n, w^{n+1}) [pA/pF].
        */
       static Number
@@ -299,7 +301,7 @@ namespace solver::ep
         const Number R_new =
           rush_larsen(y[S::R_prime], p.k4 / R_rate, dt * R_rate);
 
-        // Gates, models.md Sec. 2.4 (epicardial s).
+        // Gates, ten Tusscher & Panfilov 2006 (epicardial s).
         const Number m_inf_root = 1. + exp((-56.86 - v) / 9.03);
         const Number m_inf      = 1. / (m_inf_root * m_inf_root);
         const Number alpha_m    = 1. / (1. + exp((-60. - v) / 5.));
@@ -389,8 +391,9 @@ namespace solver::ep
   } // namespace internal
 
   /**
-   * The TTP06 epicardial cell (ten Tusscher & Panfilov 2006; equations in
-   * reference/models.md Sec. 2), scalar reference implementation.
+   * The TTP06 epicardial cell (ten Tusscher & Panfilov 2006, Am J Physiol;
+   * equations as in CellML PMR workspace 604), scalar reference
+   * implementation.
    */
   class Ttp06Cell
   {
@@ -403,7 +406,8 @@ namespace solver::ep
       return coefficients_.parameters;
     }
 
-    /// The twelve currents at (V, w) = @p state [pA/pF], models.md 2.3.
+    /// The twelve currents at (V, w) = @p state [pA/pF] (ten Tusscher &
+    /// Panfilov 2006).
     Ttp06Currents<double>
     currents(const Ttp06State &state) const;
 
@@ -422,7 +426,7 @@ namespace solver::ep
     internal::Ttp06Coefficients coefficients_;
   };
 
-  /// Single-cell pacing protocol (models.md 2.2: CellML stimulus).
+  /// Single-cell pacing protocol (stimulus of CellML PMR workspace 604).
   struct Ttp06Protocol
   {
     double       dt                 = 0.05; ///< time step [ms]

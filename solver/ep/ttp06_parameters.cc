@@ -6,7 +6,7 @@ namespace solver::ep
   const std::array<Ttp06VariableInfo, n_ttp06_variables> &
   ttp06_variables()
   {
-    // CellML PMR workspace 604, ten_tusscher_model_2006_epi (models.md 2.1).
+    // CellML PMR workspace 604, ten_tusscher_model_2006_epi (initial state).
     static const std::array<Ttp06VariableInfo, n_ttp06_variables> variables{{
       {"V", "mV", -85.23},      {"m", "-", 0.00172},
       {"h", "-", 0.7444},       {"j", "-", 0.7045},

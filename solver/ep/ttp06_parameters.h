@@ -1,5 +1,6 @@
 // Constants and standard initial state of the ten Tusscher-Panfilov 2006
-// (TTP06) epicardial cell (reference/models.md Sec. 2.1-2.2). Plain C++17.
+// (TTP06) epicardial cell (Am J Physiol 2006; CellML PMR workspace 604).
+// Plain C++17.
 #pragma once
 
 #include <array>
@@ -25,16 +26,17 @@ namespace solver::ep
    * The 19 variables in the order of Ttp06State::Index (V, the gates m, h,
    * j, d, f, f2, fCass, s, r, Xr1, Xr2, Xs, then Na_i, K_i, Ca_i, Ca_SR,
    * Ca_ss, R'), with the standard epicardial
-   * initial state of CellML (PMR workspace 604), models.md Sec. 2.1.
+   * initial state of CellML (PMR workspace 604).
    */
   const std::array<Ttp06VariableInfo, n_ttp06_variables> &
   ttp06_variables();
 
   /**
-   * Constants of the TTP06 model, epicardial defaults (models.md Sec. 2.2;
-   * ten Tusscher & Panfilov 2006, Table 1). Units as in the authors' code and
-   * CellML: time ms, V mV, concentrations mM, currents pA/pF, capacitance uF,
-   * volumes uL (so that C_m/(V_c F) converts pA/pF into mM/ms).
+   * Constants of the TTP06 model, epicardial defaults (ten Tusscher &
+   * Panfilov 2006, Table 1; CellML PMR workspace 604). Units as in the
+   * authors' code and CellML: time ms, V mV, concentrations mM, currents
+   * pA/pF, capacitance uF, volumes uL (so that C_m/(V_c F) converts pA/pF
+   * into mM/ms).
    */
   struct Ttp06Parameters
   {

@@ -1,5 +1,5 @@
-// B-RBM (Bayer et al. 2012; models.md Sec. 4.2) with the ventricle-specific
-// angles of Piersanti 2021.
+// B-RBM (Bayer et al. 2012, Ann Biomed Eng; paper Sec. 2.1) with the
+// ventricle-specific angles of Piersanti 2021; docs/fibers.md.
 #pragma once
 
 #include "solver/fibers/rule_based_method.h"
@@ -7,7 +7,7 @@
 namespace solver::fibers
 {
   /**
-   * Bayer's algorithm (models.md Sec. 4.2) with LV/RV angles:
+   * Bayer's algorithm (Bayer et al. 2012) with LV/RV angles:
    * - \f$d=\phi_{RV}/(\phi_{LV}+\phi_{RV})\f$ (0.5 where the sum vanishes),
    * - septal angles \f$\alpha_s=\alpha_{endo}^{LV}(1-d)-\alpha_{endo}^{RV}d\f$,
    *   the same for beta (the minus sign undoes the reversed transmural axis

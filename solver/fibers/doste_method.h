@@ -1,5 +1,6 @@
-// D-RBM (Doste et al. 2019 as revised by Piersanti 2021; paper Sec. 2.1,
-// models.md Sec. 4.3) on a geometry without valve rings.
+// D-RBM (Doste et al. 2019, Int J Numer Meth Biomed Eng, as revised by
+// Piersanti 2021; paper Sec. 2.1, docs/fibers.md) on a geometry without valve
+// rings.
 #pragma once
 
 #include "solver/fibers/rule_based_method.h"

@@ -10,7 +10,7 @@
 namespace solver::fibers
 {
   /// The Laplace-Dirichlet rule-based methods of paper Sec. 2.1
-  /// (models.md Sec. 4).
+  /// (Piersanti et al. 2021, CMAME; docs/fibers.md).
   enum class Method
   {
     rrbm, ///< Rossi et al. 2014: one transmural field, linear angles

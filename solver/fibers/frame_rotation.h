@@ -1,6 +1,6 @@
-// Local orthonormal frames of the rule-based methods (models.md Sec. 4.1,
-// 4.2): construction from two gradients, rotation by the helix and sheetlet
-// angles, unit quaternions and Bayer's bislerp.
+// Local orthonormal frames of the rule-based methods (paper Sec. 2.1; Bayer
+// et al. 2012): construction from two gradients, rotation by the helix and
+// sheetlet angles, unit quaternions and Bayer's bislerp.
 #pragma once
 
 #include <deal.II/base/tensor.h>
@@ -38,7 +38,7 @@ namespace solver::fibers
   /**
    * Rotates a local frame by the helix angle alpha about \f$\hat e_T\f$ and
    * then by the sheetlet angle beta about the new first axis (Bayer's
-   * `orient`, models.md Sec. 4.2):
+   * `orient`, Bayer et al. 2012):
    * \f[ Q\begin{pmatrix}\cos\alpha&-\sin\alpha&0\\ \sin\alpha&\cos\alpha&0\\
    *     0&0&1\end{pmatrix}\begin{pmatrix}1&0&0\\0&\cos\beta&\sin\beta\\
    *     0&-\sin\beta&\cos\beta\end{pmatrix}. \f]
@@ -72,7 +72,7 @@ namespace solver::fibers
 
   /**
    * Bayer's bidirectional spherical interpolation (Bayer 2012, Sec. 2 and
-   * supplement; models.md Sec. 4.2) of unit quaternions: among
+   * supplement) of unit quaternions: among
    * \f$\{q_a, q_a i, q_a j, q_a k\}\f$ (q_a composed with a rotation by pi
    * about its own 1st, 2nd or 3rd axis, that is with the signs of two of its
    * axes flipped) the one \f$q_m\f$ maximising \f$|q_m\cdot q_b|\f$ is

@@ -21,7 +21,7 @@ namespace solver::fibers
    * \f[ -\Delta\chi = 0 \text{ in } \Omega_0,\quad \chi = \chi_a \text{ on }
    *     \Gamma_a,\quad \chi = \chi_b \text{ on } \Gamma_b,\quad
    *     \nabla\chi\cdot n = 0 \text{ elsewhere} \f]
-   * (paper eq. (1), models.md Sec. 4.1) with Q1 elements on a scalar
+   * (paper eq. (1)) with Q1 elements on a scalar
    * DoFHandler shared by all potentials, and projects solutions and their
    * gradients onto the nodes. The Dirichlet data are sets of dofs (faces with
    * given boundary ids, or a vertex such as the apex) with one value each.

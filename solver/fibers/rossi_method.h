@@ -1,4 +1,4 @@
-// R-RBM (Rossi et al. 2014; paper Sec. 2.1, models.md Sec. 4.4) with the
+// R-RBM (Rossi et al. 2014; paper Sec. 2.1, docs/fibers.md) with the
 // ventricle-specific angles of Piersanti 2021.
 #pragma once
 

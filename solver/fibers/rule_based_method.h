@@ -1,6 +1,7 @@
-// The interface of the Laplace-Dirichlet rule-based methods (paper Sec. 2.1,
-// models.md Sec. 4): which potentials a method needs and the local frame it
-// builds from them at one node; a factory keyed by the scene label.
+// The interface of the Laplace-Dirichlet rule-based methods (paper Sec. 2.1;
+// Piersanti et al. 2021, CMAME): which potentials a method needs and the
+// local frame it builds from them at one node; a factory keyed by the scene
+// label.
 #pragma once
 
 #include "solver/fibers/fiber_parameters.h"
@@ -15,8 +16,9 @@
 namespace solver::fibers
 {
   /**
-   * The Laplace potentials (paper eq. (1)); boundary values as in models.md
-   * Sec. 4.2-4.4, base with natural conditions unless stated.
+   * The Laplace potentials (paper eq. (1)); boundary values as in Bayer et
+   * al. 2012, Doste et al. 2019 and Rossi et al. 2014 (docs/fibers.md), base
+   * with natural conditions unless stated.
    */
   enum class Potential
   {

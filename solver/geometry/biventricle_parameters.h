@@ -48,7 +48,8 @@ namespace solver::geometry
       rv_septum_group; ///< optional; empty: RV endocardium is all free wall
     std::string base_group;
 
-    /// Lids of the cavities for the volume integral (models.md Sec. 6.2):
+    /// Lids of the cavities for the volume integral (paper Sec. 2.2.4;
+    /// docs/geometry.md):
     /// point b [mm] and normal h; unset: from the base (CavityVolume::
     /// lid_from_base).
     std::optional<std::array<double, 6>> lv_lid, rv_lid;

@@ -1,5 +1,6 @@
 // Ventricular cavity volume from a surface integral over its endocardium
-// (paper Sec. 2.2.4, coupling conditions; reference/models.md Sec. 6.2).
+// (paper Sec. 2.2.4, coupling conditions; Regazzoni et al. 2022, J Comput
+// Phys; docs/geometry.md).
 #pragma once
 
 #include <deal.II/base/point.h>

@@ -1,6 +1,7 @@
 // RDQ18-ANN: the published equilibrium, the demo calcium transient of the
-// authors' repository (models.md Sec. 3.1), the active tension, and the
-// errors for damaged weight files and bad parameters.
+// authors' repository (GitHub FrancescoRegazzoni/cardiac-activation-ann),
+// the active tension, and the errors for damaged weight files and bad
+// parameters.
 #include "solver/activation/activation_parameters.h"
 #include "solver/activation/active_force_model.h"
 #include "solver/activation/calcium_transient.h"

@@ -1,7 +1,8 @@
-// The 0D ventricle emulator (models.md Sec. 5.1) and the limit-cycle run:
-// the fit recovers the curves of loops its own form produced and, in the
-// circulation, reproduces their volumes; the beat-by-beat run of the 0D
-// model reaches its limit cycle and conserves blood.
+// The 0D ventricle emulator (Regazzoni & Quarteroni 2021, Comput Biol Med)
+// and the limit-cycle run: the fit recovers the curves of loops its own form
+// produced and, in the circulation, reproduces their volumes; the
+// beat-by-beat run of the 0D model reaches its limit cycle and conserves
+// blood.
 #include "solver/circulation/closed_loop_circulation.h"
 #include "solver/circulation/limit_cycle.h"
 #include "solver/circulation/ventricle_emulator.h"

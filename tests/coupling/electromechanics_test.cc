@@ -8,9 +8,9 @@
 
 #include "solver/analysis/wall_motion.h"
 
-#include "app/heartloop_parameters.h"
 #include "solver/activation/rdq18_ann.h"
 #include "solver/core/scene.h"
+#include "solver/coupling/model_parameters.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
@@ -29,8 +29,8 @@ namespace
 
   TEST(Electromechanics, ShortCoupledRunMeetsConstraintsAndConservesBlood)
   {
-    solver::core::Scene      scene(app::HeartloopParameters::declare);
-    app::HeartloopParameters parameters;
+    solver::core::Scene scene(solver::coupling::ModelParameters::declare);
+    solver::coupling::ModelParameters parameters;
     scene.read("scenes/biventricle.prm");
     scene.override_entry("geometry/mesh size=5");
     scene.override_entry("coupling/ep refinements=0");

@@ -5,8 +5,8 @@
 // fibers) lands on the imaged vertices. Runs on 1 and 2 ranks.
 #include "solver/coupling/reference_configuration.h"
 
-#include "app/heartloop_parameters.h"
 #include "solver/core/scene.h"
+#include "solver/coupling/model_parameters.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
@@ -26,11 +26,11 @@ namespace
   using Mesh   = dealii::parallel::distributed::Triangulation<3>;
   namespace id = solver::geometry::boundary_id;
 
-  app::HeartloopParameters
+  solver::coupling::ModelParameters
   coarse_parameters()
   {
-    solver::core::Scene      scene(app::HeartloopParameters::declare);
-    app::HeartloopParameters parameters;
+    solver::core::Scene scene(solver::coupling::ModelParameters::declare);
+    solver::coupling::ModelParameters parameters;
     scene.read("scenes/demo.prm");
     parameters.parse(scene);
     return parameters;

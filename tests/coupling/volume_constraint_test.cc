@@ -5,7 +5,7 @@
 // imposed as a plain pressure. Runs on 1 and 2 ranks (the dense direct solve on
 // 1).
 #include "solver/coupling/volume_constrained_mechanics.h"
-#include "solver/mechanics/land2015_problems.h"
+#include "solver/verification/land2015_problems.h"
 
 #include "tests/support/mechanics_box.h"
 
@@ -195,7 +195,7 @@ namespace
   /// same start it gives back the same displacement.
   TEST(VolumeConstraint, MultiplierReproducesTheConstrainedState)
   {
-    namespace land = solver::mechanics::land2015;
+    namespace land = solver::verification::land2015;
     dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
     land::create_ellipsoid(tria, 1);
     MechanicsParameters p     = parameters();

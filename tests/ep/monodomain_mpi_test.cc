@@ -1,7 +1,7 @@
 // The coarsest Niederer slab (dx 0.5 mm, dt 0.05 ms) on all ranks of
 // MPI_COMM_WORLD against the same run on each rank alone (MPI_COMM_SELF):
 // the activation times agree within one time step.
-#include "solver/ep/niederer_benchmark.h"
+#include "solver/verification/niederer_benchmark.h"
 
 #include <deal.II/base/mpi.h>
 

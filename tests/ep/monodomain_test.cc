@@ -5,9 +5,9 @@
 #include "solver/core/input_error.h"
 #include "solver/ep/monodomain_parameters.h"
 #include "solver/ep/monodomain_solver.h"
-#include "solver/ep/niederer_benchmark.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
+#include "solver/verification/niederer_benchmark.h"
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/numbers.h>

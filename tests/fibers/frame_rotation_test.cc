@@ -1,5 +1,5 @@
-// Quaternions, orient and Bayer's bislerp (models.md Sec. 4.2), and the
-// helix angle.
+// Quaternions, orient and Bayer's bislerp (Bayer et al. 2012, Ann Biomed
+// Eng), and the helix angle.
 #include "solver/fibers/fiber_field.h"
 #include "solver/fibers/frame_rotation.h"
 

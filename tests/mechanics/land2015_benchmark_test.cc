@@ -2,8 +2,8 @@
 // the tip deflection, physical sanity, the same result on 1 and 2 ranks, and
 // the scenes scenes/land2015_problem{1,2,3}.prm against land2015_parameters().
 #include "solver/core/scene.h"
-#include "solver/mechanics/land2015_benchmark.h"
-#include "solver/mechanics/land2015_problems.h"
+#include "solver/verification/land2015_benchmark.h"
+#include "solver/verification/land2015_problems.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -13,7 +13,7 @@
 #include <string>
 
 using namespace solver::mechanics;
-using namespace solver::mechanics::land2015;
+using namespace solver::verification::land2015;
 
 namespace
 {

@@ -3,7 +3,7 @@
 // fiber frame against finite differences, and the MPI probes on an exactly
 // representable displacement. Runs on 1 and 2 ranks.
 #include "solver/core/input_error.h"
-#include "solver/mechanics/land2015_problems.h"
+#include "solver/verification/land2015_problems.h"
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
@@ -25,7 +25,7 @@
 #include <iostream>
 #include <map>
 
-using namespace solver::mechanics::land2015;
+using namespace solver::verification::land2015;
 using Triangulation = dealii::parallel::distributed::Triangulation<3>;
 
 namespace

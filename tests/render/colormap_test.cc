@@ -1,5 +1,5 @@
 // Colormaps: endpoints, lightness order, clamping, distinct categories.
-#include "render/scene3d/colormap.h"
+#include "render/core/colormap.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The OSMesa surface renderer on a unit sphere: fills the view, presets look
 // from the documented sides, clipping, cut faces, warping, colour bars,
 // glyphs, tags, determinism, and a colormap change failing the comparison.
+#include "render/backends/surface_renderer.h"
 #include "render/compare/image_comparison.h"
-#include "render/scene3d/surface_renderer.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 // deliberate change (camera elevation, glyph colormap) that must fail the
 // comparison.
 #include "render/backends/png_file.h"
-#include "render/scene3d/surface_renderer.h"
+#include "render/backends/surface_renderer.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,0 +1,212 @@
+// The mesh command, as numbered steps: scene, mesh, measures, output.
+#include "app/commands/mesh_command.h"
+
+#include "app/exit_codes.h"
+#include "app/outputs/surface_figures.h"
+#include "app/scene/heartloop_parameters.h"
+#include "app/scene/scene_loading.h"
+
+#include "render/backends/png_file.h"
+#include "render/backends/surface_renderer.h"
+#include "solver/geometry/biventricle_mesh.h"
+#include "solver/geometry/boundary_ids.h"
+#include "solver/geometry/boundary_surface.h"
+#include "solver/geometry/cavity_volume.h"
+#include "solver/geometry/mesh_quality.h"
+#include "solver/io/atomic_file.h"
+#include "solver/io/parallel_vtu.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace app
+{
+  namespace
+  {
+    namespace fs = std::filesystem;
+    using namespace solver::geometry;
+    using Triangulation = dealii::parallel::distributed::Triangulation<3>;
+
+    const std::set<dealii::types::boundary_id> lv_endocardium = {
+      boundary_id::lv_endocardium};
+    const std::set<dealii::types::boundary_id> rv_endocardium = {
+      boundary_id::rv_endocardium_free_wall,
+      boundary_id::rv_endocardium_septum};
+
+    /// The volume mesh with the owning rank and the scaled Jacobian per cell.
+    void
+    write_volume_vtu(const Triangulation &triangulation, const fs::path &file)
+    {
+      dealii::Vector<float> subdomain(triangulation.n_active_cells());
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          subdomain[cell->active_cell_index()] =
+            static_cast<float>(triangulation.locally_owned_subdomain());
+      dealii::DataOut<3> data_out;
+      data_out.attach_triangulation(triangulation);
+      data_out.add_data_vector(subdomain, "rank");
+      data_out.build_patches();
+      solver::io::write_vtu_atomically(data_out,
+                                       file.string(),
+                                       triangulation.get_communicator());
+    }
+
+    nlohmann::ordered_json
+    lid_json(const CavityLid &lid)
+    {
+      return {{"point_mm",
+               {1e3 * lid.point[0], 1e3 * lid.point[1], 1e3 * lid.point[2]}},
+              {"normal", {lid.normal[0], lid.normal[1], lid.normal[2]}}};
+    }
+  } // namespace
+
+  CLI::App *
+  add_mesh_command(CLI::App &app, MeshOptions &options)
+  {
+    CLI::App *command =
+      app.add_subcommand("mesh",
+                         "Build (idealized biventricle) or read (.msh) the "
+                         "mesh of a scene; report its quality and "
+                         "volumes; write mesh.vtu, surface.vtu (boundary ids), "
+                         "mesh_report.json and "
+                         "images/mesh_tags_*.png into the output folder, whose "
+                         "path is printed last.");
+    command
+      ->add_option("SCENE", options.scene_file, "scene file (.prm or .json)")
+      ->required();
+    command->add_option("--out",
+                        options.output_directory,
+                        "output folder (default: out/<scene name>/mesh)");
+    command->add_option("--set",
+                        options.overrides,
+                        "override an entry: section/entry=value (repeatable)");
+    return command;
+  }
+
+  int
+  mesh(const MeshOptions &options)
+  {
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    const bool is_root  = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+    const auto start    = std::chrono::steady_clock::now();
+
+    // 1. Scene, mesh and output folder: every input error before any output.
+    solver::core::Scene scene(HeartloopParameters::declare);
+    HeartloopParameters parameters;
+    Triangulation       triangulation(comm);
+    fs::path            out;
+    if (!load_scene_and_mesh(options.scene_file,
+                             options.overrides,
+                             scene,
+                             parameters,
+                             triangulation) ||
+        !choose_output_folder(
+          options.output_directory, options.scene_file, "mesh", out))
+      return bad_input;
+    const double mesh_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+        .count();
+
+
+    try
+      {
+        // 2. Measures: quality, volumes, the lids of the cavities.
+        const MeshQuality quality = MeshQuality::measure(triangulation);
+        const CavityLid   lv_lid =
+          CavityVolume::lid_or_from_base(parameters.geometry.lv_lid,
+                                         triangulation,
+                                         lv_endocardium,
+                                         boundary_id::base);
+        const CavityLid rv_lid =
+          CavityVolume::lid_or_from_base(parameters.geometry.rv_lid,
+                                         triangulation,
+                                         rv_endocardium,
+                                         boundary_id::base);
+        const double lv_volume =
+          CavityVolume(lv_endocardium, lv_lid).reference(triangulation);
+        const double rv_volume =
+          CavityVolume(rv_endocardium, rv_lid).reference(triangulation);
+        const BoundarySurface surface = BoundarySurface::gather(triangulation);
+        dealii::DoFHandler<3> nodes(triangulation);
+        nodes.distribute_dofs(dealii::FE_Q<3>(1));
+        const auto n_nodes = nodes.n_dofs();
+
+        // 3. Output: what ran, the report, the mesh files, the pictures.
+        if (is_root)
+          create_output_folder(scene, out);
+        write_volume_vtu(triangulation, out / "mesh.vtu");
+        if (is_root)
+          {
+            solver::io::write_surface_vtu(out / "surface.vtu",
+                                          vtu_surface(surface));
+            nlohmann::ordered_json report;
+            report["scene"] = options.scene_file;
+            report["ranks"] = dealii::Utilities::MPI::n_mpi_processes(comm);
+            report["cells"] = triangulation.n_global_active_cells();
+            report["nodes"] = n_nodes;
+            report["displacement_dofs"]    = 3 * n_nodes;
+            report["boundary_quads"]       = surface.quads.size();
+            report["myocardial_volume_mL"] = 1e6 * quality.myocardial_volume;
+            report["lv_cavity_volume_mL"]  = 1e6 * lv_volume;
+            report["rv_cavity_volume_mL"]  = 1e6 * rv_volume;
+            report["min_scaled_jacobian"]  = quality.min_scaled_jacobian;
+            report["mean_scaled_jacobian"] = quality.mean_scaled_jacobian;
+            report["max_aspect_ratio"]     = quality.max_aspect_ratio;
+            report["edge_length_mm"]       = {{"min", 1e3 * quality.min_edge},
+                                              {"max", 1e3 * quality.max_edge}};
+            report["lv_lid"]               = lid_json(lv_lid);
+            report["rv_lid"]               = lid_json(rv_lid);
+            report["mesh_generation_seconds"] = mesh_seconds;
+            solver::io::AtomicFile::write(out / "mesh_report.json",
+                                          report.dump(2) + "\n");
+
+            render::SurfaceRenderer   renderer(parameters.plots.font_size);
+            const render::SurfaceMesh tags = tagged_surface(surface);
+            for (const auto &[name, preset] :
+                 {std::pair{"anterior", render::CameraPreset::anterior},
+                  std::pair{"posterior", render::CameraPreset::posterior},
+                  std::pair{"basal", render::CameraPreset::basal}})
+              render::write_png(
+                out / "images" / ("mesh_tags_" + std::string(name) + ".png"),
+                renderer.render(tags,
+                                biventricle_view(preset,
+                                                 parameters.plots.width,
+                                                 parameters.plots.height,
+                                                 std::string("Boundary ids, ") +
+                                                   name + " view")));
+
+            std::printf("cells %llu, nodes %llu, min scaled Jacobian %.3f, max "
+                        "aspect ratio %.2f\n"
+                        "myocardium %.1f mL, LV cavity %.1f mL, RV cavity %.1f "
+                        "mL (%.1f s)\n",
+                        static_cast<unsigned long long>(
+                          triangulation.n_global_active_cells()),
+                        static_cast<unsigned long long>(n_nodes),
+                        quality.min_scaled_jacobian,
+                        quality.max_aspect_ratio,
+                        1e6 * quality.myocardial_volume,
+                        1e6 * lv_volume,
+                        1e6 * rv_volume,
+                        mesh_seconds);
+          }
+      }
+    catch (const std::exception &error)
+      {
+        if (is_root)
+          std::cerr << "heartloop: mesh failed: " << error.what() << '\n';
+        return run_failure;
+      }
+    if (is_root)
+      std::cout << fs::absolute(out).lexically_normal().string() << '\n';
+    return success;
+  }
+} // namespace app

@@ -1,0 +1,112 @@
+// Scene, mesh and output folder of the 3D commands.
+#include "app/scene/scene_loading.h"
+
+#include "solver/ep/prepaced_cell.h"
+#include "solver/geometry/biventricle_mesh.h"
+#include "solver/io/atomic_file.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace app
+{
+  namespace
+  {
+    bool
+    is_root()
+    {
+      return dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    }
+  } // namespace
+
+  bool
+  load_scene_and_mesh(
+    const std::string                               &scene_file,
+    const std::vector<std::string>                  &overrides,
+    solver::core::Scene                             &scene,
+    HeartloopParameters                             &parameters,
+    dealii::parallel::distributed::Triangulation<3> &triangulation)
+  {
+    try
+      {
+        scene.read(scene_file);
+        for (const auto &assignment : overrides)
+          scene.override_entry(assignment);
+        parameters.parse(scene);
+        if (!parameters.geometry.mesh_file.empty())
+          parameters.geometry.mesh_file =
+            scene
+              .resolve_path("geometry/mesh file", parameters.geometry.mesh_file)
+              .string();
+        try
+          {
+            solver::geometry::BiventricleMesh(parameters.geometry)
+              .create(triangulation);
+          }
+        catch (const solver::core::InputError &error)
+          {
+            throw scene.locate(error);
+          }
+      }
+    catch (const std::exception &error)
+      {
+        if (is_root())
+          std::cerr << "heartloop: error: " << error.what() << '\n';
+        return false;
+      }
+    return true;
+  }
+
+  bool
+  choose_output_folder(const std::string     &given,
+                       const std::string     &scene_file,
+                       const std::string     &command,
+                       std::filesystem::path &folder)
+  {
+    namespace fs = std::filesystem;
+    folder       = given.empty()
+                     ? fs::path("out") / fs::path(scene_file).stem() / command
+                     : fs::path(given);
+    std::error_code ignored;
+    if (fs::exists(folder, ignored) && !fs::is_directory(folder, ignored))
+      {
+        if (is_root())
+          std::cerr << "heartloop: error: --out " << folder.string()
+                    << ": exists and is not a folder\n";
+        return false;
+      }
+    return true;
+  }
+
+  void
+  create_output_folder(const solver::core::Scene   &scene,
+                       const std::filesystem::path &folder)
+  {
+    std::filesystem::create_directories(folder / "images");
+    std::ostringstream resolved;
+    scene.print(resolved);
+    solver::io::AtomicFile::write(folder / "scene.resolved.prm",
+                                  resolved.str());
+  }
+  solver::ep::Ttp06State
+  prepaced_cell(const HeartloopParameters &parameters, const MPI_Comm comm)
+  {
+    const solver::ep::PrepacedCell cell =
+      solver::ep::prepaced_cell(parameters.electrophysiology,
+                                parameters.ep_run,
+                                parameters.time.heartbeat_period,
+                                comm);
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      std::fprintf(stderr,
+                   "cells: %u prepacing beats %s %s\n",
+                   cell.n_beats,
+                   cell.loaded_from_cache ? "loaded from"
+                                          : "computed, cached in",
+                   cell.cache_file.c_str());
+    return cell.state;
+  }
+
+} // namespace app

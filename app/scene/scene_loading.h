@@ -1,0 +1,51 @@
+// The first steps every 3D command shares: scene, overrides, parameters,
+// mesh, output folder; every input error reported before any output.
+#pragma once
+
+#include "app/scene/heartloop_parameters.h"
+
+#include "solver/core/scene.h"
+#include "solver/ep/ttp06_cell.h"
+
+#include <deal.II/distributed/tria.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace app
+{
+  /**
+   * Reads @p scene_file, applies @p overrides, parses every module and
+   * builds the biventricular mesh (a mesh file is taken relative to the
+   * scene). On bad input prints one line (on the root rank) and returns
+   * false.
+   */
+  bool
+  load_scene_and_mesh(
+    const std::string                               &scene_file,
+    const std::vector<std::string>                  &overrides,
+    solver::core::Scene                             &scene,
+    HeartloopParameters                             &parameters,
+    dealii::parallel::distributed::Triangulation<3> &triangulation);
+
+  /// @p given, or out/<scene name>/@p command; false (with one line printed)
+  /// if it exists and is not a folder.
+  bool
+  choose_output_folder(const std::string     &given,
+                       const std::string     &scene_file,
+                       const std::string     &command,
+                       std::filesystem::path &folder);
+
+  /// Creates @p folder (and @p folder/images) and writes scene.resolved.prm
+  /// into it. Root rank only.
+  void
+  create_output_folder(const solver::core::Scene   &scene,
+                       const std::filesystem::path &folder);
+
+  /// The prepaced cell (paper Sec. 3.3: beats of the heart period at the
+  /// single cell), computed or loaded from the cache on rank 0, broadcast;
+  /// one line on stderr says which.
+  solver::ep::Ttp06State
+  prepaced_cell(const HeartloopParameters &parameters, MPI_Comm comm);
+} // namespace app
