@@ -91,6 +91,11 @@ add_library(heartloop_core STATIC
 heartloop_setup_dealii_target(heartloop_core)
 target_link_libraries(heartloop_core heartloop_io nlohmann_json::nlohmann_json)
 
+# Shared numerics: AMG set-ups, preconditioner reuse, load continuation,
+# the Newton report.
+add_library(heartloop_numerics STATIC solver/numerics/amg.cc)
+heartloop_setup_dealii_target(heartloop_numerics)
+
 add_library(heartloop_circulation STATIC
   solver/circulation/chamber_elastance.cc
   solver/circulation/circulation_parameters.cc
@@ -126,7 +131,7 @@ add_library(heartloop_fibers STATIC
   solver/fibers/rossi_method.cc
   solver/fibers/rule_based_method.cc)
 heartloop_setup_dealii_target(heartloop_fibers)
-target_link_libraries(heartloop_fibers heartloop_geometry heartloop_core)
+target_link_libraries(heartloop_fibers heartloop_numerics heartloop_geometry heartloop_core)
 
 add_library(heartloop_ep STATIC
   solver/ep/ep_run_parameters.cc
@@ -134,7 +139,7 @@ add_library(heartloop_ep STATIC
   solver/ep/monodomain_solver.cc
   solver/ep/prepaced_cell.cc)
 heartloop_setup_dealii_target(heartloop_ep)
-target_link_libraries(heartloop_ep heartloop_ionic heartloop_fibers heartloop_geometry heartloop_core)
+target_link_libraries(heartloop_ep heartloop_ionic heartloop_numerics heartloop_fibers heartloop_geometry heartloop_core)
 
 # Land et al. 2015 mechanics benchmark: beam and ellipsoid meshes, fibers, probes.
 # The benchmark driver (land2015_benchmark.cc) runs the mechanics solver.
@@ -161,7 +166,7 @@ add_library(heartloop_mechanics STATIC
   solver/mechanics/mechanics_solver.cc
   solver/mechanics/nodal_fields.cc)
 heartloop_setup_dealii_target(heartloop_mechanics)
-target_link_libraries(heartloop_mechanics heartloop_mechanics_material heartloop_fibers heartloop_core)
+target_link_libraries(heartloop_mechanics heartloop_mechanics_material heartloop_numerics heartloop_fibers heartloop_core)
 
 # Shape and stress biomarkers of the deformed wall (paper Sec. 4.2-4.3).
 add_library(heartloop_wall_analysis STATIC solver/analysis/wall_motion.cc)
@@ -171,16 +176,18 @@ target_link_libraries(heartloop_wall_analysis heartloop_mechanics heartloop_geom
 # The 3D-0D coupling: volume constraints with the pressures as Lagrange
 # multipliers (paper Sec. 3.2, Appendix C).
 add_library(heartloop_coupling STATIC
+  solver/coupling/coupled_model.cc
   solver/coupling/coupling_parameters.cc
   solver/coupling/deformation_recovery.cc
   solver/coupling/electromechanics.cc
+  solver/coupling/limit_cycle_procedure.cc
   solver/coupling/model_parameters.cc
   solver/coupling/point_transfer.cc
   solver/coupling/reference_configuration.cc
   solver/coupling/volume_constrained_mechanics.cc)
 heartloop_setup_dealii_target(heartloop_coupling)
 target_link_libraries(heartloop_coupling heartloop_mechanics heartloop_ep heartloop_activation
-  heartloop_circulation heartloop_fibers heartloop_geometry heartloop_core)
+  heartloop_circulation heartloop_analysis heartloop_fibers heartloop_geometry heartloop_core)
 
 # The community benchmarks, driven from outside the physics modules: Niederer
 # et al. 2011 (EP) and Land et al. 2015 (mechanics: beam and ellipsoid meshes,

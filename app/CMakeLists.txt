@@ -23,6 +23,7 @@ add_library(heartloop_app_outputs STATIC
   outputs/field_frames.cc
   outputs/run_folder.cc
   outputs/saved_state.cc
+  outputs/size_option.cc
   outputs/surface_figures.cc
   outputs/wall_outputs.cc)
 heartloop_setup_dealii_target(heartloop_app_outputs)
@@ -34,7 +35,7 @@ target_link_libraries(heartloop_app_outputs heartloop_app_scene heartloop_wall_a
 add_library(heartloop_app_run STATIC
   run/coupled_checkpoint.cc
   run/coupled_run.cc
-  run/limit_cycle_run.cc
+  run/limit_cycle_report.cc
   run/signal_flag.cc)
 heartloop_setup_dealii_target(heartloop_app_run)
 target_link_libraries(heartloop_app_run heartloop_app_outputs heartloop_coupling)
@@ -62,7 +63,6 @@ add_library(heartloop_app_commands STATIC
   commands/render_command.cc
   commands/replay_command.cc
   commands/run_command.cc
-  commands/size_option.cc
   commands/study_command.cc)
 heartloop_setup_dealii_target(heartloop_app_commands)
 target_link_libraries(heartloop_app_commands heartloop_app_run heartloop_app_replay
@@ -70,4 +70,6 @@ target_link_libraries(heartloop_app_commands heartloop_app_run heartloop_app_rep
 
 add_executable(heartloop main.cc)
 heartloop_setup_dealii_target(heartloop)
+# build/heartloop, where the README and scripts/ find it.
+set_target_properties(heartloop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(heartloop heartloop_app_commands)

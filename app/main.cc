@@ -20,7 +20,37 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <iomanip>
 #include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+namespace
+{
+  // A command's description is a one-line summary, a blank line and a
+  // paragraph (as in a git commit message). `heartloop --help` lists each
+  // command with its summary alone; `heartloop CMD --help` shows the whole
+  // description above the options (CLI11's default layout).
+  class SummaryFormatter : public CLI::Formatter
+  {
+  public:
+    std::string
+    make_subcommand(const CLI::App *command) const override
+    {
+      std::size_t width = 0;
+      for (const CLI::App *other : command->get_parent()->get_subcommands({}))
+        width = std::max(width, other->get_display_name(true).size());
+      const std::string &description = command->get_description();
+      std::ostringstream out;
+      out << "  " << std::left << std::setw(static_cast<int>(width + 3))
+          << command->get_display_name(true)
+          << description.substr(0, description.find('\n')) << '\n';
+      return out.str();
+    }
+  };
+} // namespace
 
 int
 main(int argc, char **argv)
@@ -31,6 +61,7 @@ main(int argc, char **argv)
                "rendering.\nExit codes: 0 success, 1 run failure, 2 bad input, "
                "3 interrupted "
                "(SIGINT/SIGTERM; a checkpoint was written)."};
+  cli.formatter(std::make_shared<SummaryFormatter>());
   cli.set_version_flag("--version", "heartloop " HEARTLOOP_VERSION);
   cli.require_subcommand(1, 1);
 

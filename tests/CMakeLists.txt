@@ -120,6 +120,7 @@ set_tests_properties(mechanics_solver.two_ranks PROPERTIES LABELS "unit;mpi"
 
 heartloop_unit_test(coupling_tests MPI
   SOURCES coupling/volume_constraint_test.cc coupling/deformation_recovery_test.cc
+          coupling/point_transfer_test.cc
   LIBRARIES heartloop_coupling heartloop_verification)
 add_test(NAME coupling.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:coupling_tests>)
@@ -127,7 +128,7 @@ set_tests_properties(coupling.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 heartloop_unit_test(electromechanics_tests MPI
   SOURCES coupling/electromechanics_test.cc coupling/reference_configuration_test.cc
-  LIBRARIES heartloop_coupling)
+  LIBRARIES heartloop_coupling heartloop_wall_analysis heartloop_app_scene)
 add_test(NAME electromechanics.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:electromechanics_tests>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -145,6 +146,21 @@ add_test(NAME land2015_benchmark.two_ranks
 set_tests_properties(land2015_benchmark.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# The surface VTU writer and reader (solver/io), no deal.II.
+heartloop_unit_test(io_tests
+  SOURCES io/surface_vtu_test.cc
+  LIBRARIES heartloop_io)
+
+# Saved states and run folders written and read back (app/outputs).
+heartloop_unit_test(outputs_tests DEALII ON
+  SOURCES outputs/saved_state_test.cc
+  LIBRARIES heartloop_app_outputs)
+
+# The replay's script and event parsing (app/replay); no OpenGL context.
+heartloop_unit_test(replay_tests DEALII ON
+  SOURCES replay/replay_script_test.cc
+  LIBRARIES heartloop_app_replay)
+
 add_subdirectory(cli)
 add_subdirectory(visual)
 add_subdirectory(browser)
@@ -155,3 +171,16 @@ if(CLANG_FORMAT)
            COMMAND ${CLANG_FORMAT} --dry-run -Werror ${HEARTLOOP_SOURCES})
   set_tests_properties(format.clang_format PROPERTIES LABELS format)
 endif()
+
+# Layering: no #include across a forbidden boundary (rules table at the top of
+# tests/layering.cmake); and the check itself fails on a fixture of violations.
+add_test(NAME layering
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+set_tests_properties(layering PROPERTIES LABELS unit)
+add_test(NAME layering.fails_on_violation
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering_fixture
+                 -DWRITE_FIXTURE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+set_tests_properties(layering.fails_on_violation PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION [=[app/commands/c[.]cc:2: includes app/main[.]cc [(].*app/scene/s[.]h:2: includes app/run/r[.]h [(].*render/core/x[.]h:1: includes solver/core/units[.]h [(]render/[*][*] never.*render/core/x[.]h:2: includes render/backends/png_file[.]h [(]render/core/.*render/core/x[.]h:3: includes <GL/gl[.]h> [(].*render/core/x[.]h:4: includes [.][.]/[.][.]/solver/core/units[.]h [(]render/[*][*] never.*solver/ep/e[.]h:1: includes solver/coupling/c[.]h [(].*solver/io/i[.]h:1: includes solver/core/units[.]h [(].*layering: 8 include[(]s[)]]=]
+  FAIL_REGULAR_EXPRESSION [=[render/core/ok[.]h:|solver/verification/v[.]h:|app/main[.]cc:|app/commands/c[.]cc:1:|app/scene/s[.]h:1:]=])

@@ -16,6 +16,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "compare",
+      "Compare two rendered images by their 1 - SSIM score\n\n"
       "Compare two rendered images. Score: 1 - SSIM (mean structural "
       "similarity over R, G, B; 11x11 Gaussian window, sigma 1.5 px); 0 for "
       "identical images. Exit 0 if score <= threshold, 1 if above or the "

@@ -11,6 +11,7 @@
 #include "render/backends/png_file.h"
 #include "render/backends/surface_renderer.h"
 #include "solver/core/progress_reporter.h"
+#include "solver/core/units.h"
 #include "solver/ep/monodomain_solver.h"
 #include "solver/ep/ttp06_initializer.h"
 #include "solver/fibers/fiber_generator.h"
@@ -34,6 +35,8 @@ namespace app
   namespace
   {
     namespace fs = std::filesystem;
+    using solver::core::millisecond_per_second;
+    using solver::core::second_per_millisecond;
     using solver::ep::MonodomainParameters;
     using solver::ep::MonodomainSolver;
 
@@ -42,15 +45,16 @@ namespace app
   CLI::App *
   add_ep_command(CLI::App &app, EpOptions &options)
   {
-    CLI::App *command =
-      app.add_subcommand("ep",
-                         "Electrophysiology alone (paper Sec. 2.2.1): "
-                         "monodomain with TTP06 on the scene's mesh and "
-                         "fibers for one heartbeat (or ep run/duration); "
-                         "writes vtu/ep_NNNN.vtu with ep.pvd, "
-                         "images/potential_NNNN.png and calcium_NNNN.png, "
-                         "images/activation_map_*.png and ep_report.json "
-                         "into the output folder, whose path is printed last.");
+    CLI::App *command = app.add_subcommand(
+      "ep",
+      "Monodomain electrophysiology alone on a scene's mesh\n\n"
+      "Electrophysiology alone (paper Sec. 2.2.1): "
+      "monodomain with TTP06 on the scene's mesh and "
+      "fibers for one heartbeat (or ep run/duration); "
+      "writes vtu/ep_NNNN.vtu with ep.pvd, "
+      "images/potential_NNNN.png and calcium_NNNN.png, "
+      "images/activation_map_*.png and ep_report.json "
+      "into the output folder, whose path is printed last.");
     command
       ->add_option("SCENE", options.scene_file, "scene file (.prm or .json)")
       ->required();
@@ -123,10 +127,11 @@ namespace app
             create_output_folder(scene, out);
             fs::create_directories(out / "vtu");
           }
-        const double   end_time = parameters.ep_run.duration > 0
-                                    ? parameters.ep_run.duration
-                                    : 1e3 * parameters.time.heartbeat_period;
-        const double   dt       = parameters.electrophysiology.time_step;
+        const double end_time =
+          parameters.ep_run.duration > 0
+            ? parameters.ep_run.duration
+            : millisecond_per_second * parameters.time.heartbeat_period;
+        const double   dt = parameters.electrophysiology.time_step;
         const unsigned n_steps =
           static_cast<unsigned>(std::lround(end_time / dt));
         const unsigned every =
@@ -152,7 +157,7 @@ namespace app
         };
         // The reporter speaks seconds; the electrophysiology, milliseconds.
         solver::core::ProgressReporter progress(
-          1e-3 * end_time, parameters.time.heartbeat_period);
+          second_per_millisecond * end_time, parameters.time.heartbeat_period);
         unsigned frame = 0;
         output(frame++);
         for (unsigned step = 1; step <= n_steps; ++step)
@@ -179,7 +184,7 @@ namespace app
             if (step % every == 0)
               output(frame++);
             if (is_root)
-              progress.update(1e-3 * solver->time());
+              progress.update(second_per_millisecond * solver->time());
           }
         if (is_root)
           progress.finish();

@@ -9,6 +9,7 @@
 
 #include "render/backends/png_file.h"
 #include "render/backends/surface_renderer.h"
+#include "solver/core/units.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
@@ -36,6 +37,7 @@ namespace app
   namespace
   {
     namespace fs = std::filesystem;
+    using solver::core::metre_per_millimetre;
     using solver::fibers::FiberField;
     using solver::fibers::Method;
     using Triangulation      = dealii::parallel::distributed::Triangulation<3>;
@@ -102,13 +104,14 @@ namespace app
   CLI::App *
   add_fibers_command(CLI::App &app, FibersOptions &options)
   {
-    CLI::App *command =
-      app.add_subcommand("fibers",
-                         "Generate the rule-based myofibers (paper Sec. 2.1) "
-                         "of a scene's mesh with one or all methods; "
-                         "write fibers.vtu (potentials and f0, s0, n0 per "
-                         "method), fibers_report.json and images/ into "
-                         "the output folder, whose path is printed last.");
+    CLI::App *command = app.add_subcommand(
+      "fibers",
+      "Generate the rule-based myofibers of a scene's mesh\n\n"
+      "Generate the rule-based myofibers (paper Sec. 2.1) "
+      "of a scene's mesh with one or all methods; "
+      "write fibers.vtu (potentials and f0, s0, n0 per "
+      "method), fibers_report.json and images/ into "
+      "the output folder, whose path is printed last.");
     command
       ->add_option("SCENE", options.scene_file, "scene file (.prm or .json)")
       ->required();
@@ -286,8 +289,9 @@ namespace app
             for (const auto &p : surface.points)
               z_min = std::min(z_min, p[2]), z_max = std::max(z_max, p[2]);
             const double z_mid = 0.5 * (z_min + z_max);
-            const double layer = 0.5 * parameters.geometry.mesh_size * 1e-3;
-            const auto   slice = glyphs_at(
+            const double layer =
+              0.5 * parameters.geometry.mesh_size * metre_per_millimetre;
+            const auto slice = glyphs_at(
               cloud.points,
               cloud.point_fields,
               [&](const std::size_t i) {

@@ -8,6 +8,7 @@
 #include "render/backends/figure_renderer.h"
 #include "render/backends/png_file.h"
 #include "solver/core/input_error.h"
+#include "solver/core/units.h"
 #include "solver/io/atomic_file.h"
 #include "solver/verification/land2015_benchmark.h"
 
@@ -27,6 +28,8 @@ namespace app
   namespace
   {
     namespace fs = std::filesystem;
+    using solver::core::kilopascal_per_pascal;
+    using solver::core::millimetre_per_metre;
     using solver::verification::land2015::Land2015Case;
     using solver::verification::land2015::Land2015Result;
 
@@ -104,7 +107,9 @@ namespace app
     nlohmann::ordered_json
     millimetres(const dealii::Point<3> &x)
     {
-      return {1e3 * x[0], 1e3 * x[1], 1e3 * x[2]};
+      return {millimetre_per_metre * x[0],
+              millimetre_per_metre * x[1],
+              millimetre_per_metre * x[2]};
     }
 
     std::string
@@ -160,10 +165,12 @@ namespace app
           deformed.color  = colours[k % 2];
           for (std::size_t i = 0; i < line.reference.size(); ++i)
             {
-              reference.x.push_back(1e3 * line.reference[i][0]);
-              reference.y.push_back(1e3 * line.reference[i][2]);
-              deformed.x.push_back(1e3 * line.deformed[i][0]);
-              deformed.y.push_back(1e3 * line.deformed[i][2]);
+              reference.x.push_back(millimetre_per_metre *
+                                    line.reference[i][0]);
+              reference.y.push_back(millimetre_per_metre *
+                                    line.reference[i][2]);
+              deformed.x.push_back(millimetre_per_metre * line.deformed[i][0]);
+              deformed.y.push_back(millimetre_per_metre * line.deformed[i][2]);
             }
           figure.series.push_back(reference);
           figure.series.push_back(deformed);
@@ -276,15 +283,17 @@ namespace app
               const Land2015Result &r = run.result;
               const Land2015Case   &c = run.benchmark_case;
               md << "| " << c.refinement << " | " << c.degree << " | "
-                 << format(1e-3 * c.bulk_modulus, "%g")
+                 << format(kilopascal_per_pascal * c.bulk_modulus, "%g")
                  << (run.kappa_study ? " (κ study)" : "") << " | " << r.n_dofs
                  << " | ";
               if (r.converged && beam)
-                md << format(1e3 * r.probes.deformed[0][0]) << " | "
-                   << format(1e3 * r.probes.deformed[0][2]);
+                md << format(millimetre_per_metre * r.probes.deformed[0][0])
+                   << " | "
+                   << format(millimetre_per_metre * r.probes.deformed[0][2]);
               else if (r.converged)
-                md << format(1e3 * r.probes.deformed[0][2]) << " | "
-                   << format(1e3 * r.probes.deformed[1][2]);
+                md << format(millimetre_per_metre * r.probes.deformed[0][2])
+                   << " | "
+                   << format(millimetre_per_metre * r.probes.deformed[1][2]);
               else
                 md << "failed | failed";
               md << " | " << r.total_newton_iterations << " | "
@@ -300,7 +309,9 @@ namespace app
                 !run.result.converged)
               md << "\nFailed: r = " << run.benchmark_case.refinement << ", Q"
                  << run.benchmark_case.degree << ", kappa = "
-                 << format(1e-3 * run.benchmark_case.bulk_modulus, "%g")
+                 << format(kilopascal_per_pascal *
+                             run.benchmark_case.bulk_modulus,
+                           "%g")
                  << " kPa: " << run.result.failure << "\n";
           if (const Run *plotted = plotted_run(runs, problem))
             {
@@ -321,6 +332,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "land2015",
+      "Land et al. 2015 benchmark: beam and ellipsoid mechanics\n\n"
       "The Land et al. 2015 cardiac mechanics benchmark (beam, passive and "
       "active ellipsoid): one run per (refinement, degree) and a bulk "
       "modulus study; writes the markdown report, land2015_results.json and "

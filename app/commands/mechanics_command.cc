@@ -45,8 +45,10 @@ namespace app
     using solver::mechanics::NewtonDivergence;
     using solver::mechanics::NewtonReport;
 
+    using solver::core::kilopascal_per_pascal;
+    using solver::core::millilitre_per_cubic_metre;
+    using solver::core::millisecond_per_second;
     using solver::core::pascal_per_mmhg;
-    constexpr double ml_per_m3 = 1e6;
 
     /// One saved state: the pressures, volumes and the Newton effort.
     struct Sample
@@ -129,6 +131,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "mechanics",
+      "Passive inflation (EDPVR) or one twitch of the biventricle\n\n"
       "Tissue mechanics alone (paper Sec. 2.2.3): quasi-static inflation of "
       "the biventricle to the scene's LV and RV pressures (EDPVR), and with "
       "mechanics run/mode = contraction one twitch driven by the prescribed "
@@ -250,10 +253,10 @@ namespace app
         double     tension_kpa = 0, calcium = 0;
         const auto record = [&](const NewtonReport &newton) {
           const double lv =
-            ml_per_m3 *
+            millilitre_per_cubic_metre *
             lv_cavity.displaced(solver->dof_handler(), solver->displacement());
           const double rv =
-            ml_per_m3 *
+            millilitre_per_cubic_metre *
             rv_cavity.displaced(solver->dof_handler(), solver->displacement());
           samples.push_back({time,
                              0.0,
@@ -378,7 +381,8 @@ namespace app
                       force.active_tension(q, solver->quadrature_xi_hat()[q]);
                     largest = std::max(largest, solver->active_tension()[q]);
                   }
-                tension_kpa = 1e-3 * dealii::Utilities::MPI::max(largest, comm);
+                tension_kpa = kilopascal_per_pascal *
+                              dealii::Utilities::MPI::max(largest, comm);
                 const NewtonReport newton = solver->solve_step(run.time_step);
                 time                      = step * run.time_step;
                 twitch_newton.push_back(newton_json(newton));
@@ -392,7 +396,7 @@ namespace app
                     std::snprintf(title,
                                   sizeof title,
                                   "t = %.0f ms",
-                                  1e3 * time);
+                                  millisecond_per_second * time);
                     save(tag, title);
                     write_records();
                   }

@@ -8,6 +8,7 @@
 
 #include "render/backends/png_file.h"
 #include "render/backends/surface_renderer.h"
+#include "solver/core/units.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
 #include "solver/geometry/boundary_surface.h"
@@ -34,6 +35,8 @@ namespace app
   {
     namespace fs = std::filesystem;
     using namespace solver::geometry;
+    using solver::core::millilitre_per_cubic_metre;
+    using solver::core::millimetre_per_metre;
     using Triangulation = dealii::parallel::distributed::Triangulation<3>;
 
     const std::set<dealii::types::boundary_id> lv_endocardium = {
@@ -64,7 +67,9 @@ namespace app
     lid_json(const CavityLid &lid)
     {
       return {{"point_mm",
-               {1e3 * lid.point[0], 1e3 * lid.point[1], 1e3 * lid.point[2]}},
+               {millimetre_per_metre * lid.point[0],
+                millimetre_per_metre * lid.point[1],
+                millimetre_per_metre * lid.point[2]}},
               {"normal", {lid.normal[0], lid.normal[1], lid.normal[2]}}};
     }
   } // namespace
@@ -72,14 +77,15 @@ namespace app
   CLI::App *
   add_mesh_command(CLI::App &app, MeshOptions &options)
   {
-    CLI::App *command =
-      app.add_subcommand("mesh",
-                         "Build (idealized biventricle) or read (.msh) the "
-                         "mesh of a scene; report its quality and "
-                         "volumes; write mesh.vtu, surface.vtu (boundary ids), "
-                         "mesh_report.json and "
-                         "images/mesh_tags_*.png into the output folder, whose "
-                         "path is printed last.");
+    CLI::App *command = app.add_subcommand(
+      "mesh",
+      "Build or read a scene's mesh and report its quality\n\n"
+      "Build (idealized biventricle) or read (.msh) the "
+      "mesh of a scene; report its quality and "
+      "volumes; write mesh.vtu, surface.vtu (boundary ids), "
+      "mesh_report.json and "
+      "images/mesh_tags_*.png into the output folder, whose "
+      "path is printed last.");
     command
       ->add_option("SCENE", options.scene_file, "scene file (.prm or .json)")
       ->required();
@@ -153,18 +159,22 @@ namespace app
             report["ranks"] = dealii::Utilities::MPI::n_mpi_processes(comm);
             report["cells"] = triangulation.n_global_active_cells();
             report["nodes"] = n_nodes;
-            report["displacement_dofs"]    = 3 * n_nodes;
-            report["boundary_quads"]       = surface.quads.size();
-            report["myocardial_volume_mL"] = 1e6 * quality.myocardial_volume;
-            report["lv_cavity_volume_mL"]  = 1e6 * lv_volume;
-            report["rv_cavity_volume_mL"]  = 1e6 * rv_volume;
+            report["displacement_dofs"] = 3 * n_nodes;
+            report["boundary_quads"]    = surface.quads.size();
+            report["myocardial_volume_mL"] =
+              millilitre_per_cubic_metre * quality.myocardial_volume;
+            report["lv_cavity_volume_mL"] =
+              millilitre_per_cubic_metre * lv_volume;
+            report["rv_cavity_volume_mL"] =
+              millilitre_per_cubic_metre * rv_volume;
             report["min_scaled_jacobian"]  = quality.min_scaled_jacobian;
             report["mean_scaled_jacobian"] = quality.mean_scaled_jacobian;
             report["max_aspect_ratio"]     = quality.max_aspect_ratio;
-            report["edge_length_mm"]       = {{"min", 1e3 * quality.min_edge},
-                                              {"max", 1e3 * quality.max_edge}};
-            report["lv_lid"]               = lid_json(lv_lid);
-            report["rv_lid"]               = lid_json(rv_lid);
+            report["edge_length_mm"]       = {
+                    {"min", millimetre_per_metre * quality.min_edge},
+                    {"max", millimetre_per_metre * quality.max_edge}};
+            report["lv_lid"]                  = lid_json(lv_lid);
+            report["rv_lid"]                  = lid_json(rv_lid);
             report["mesh_generation_seconds"] = mesh_seconds;
             solver::io::AtomicFile::write(out / "mesh_report.json",
                                           report.dump(2) + "\n");
@@ -193,9 +203,9 @@ namespace app
                         static_cast<unsigned long long>(n_nodes),
                         quality.min_scaled_jacobian,
                         quality.max_aspect_ratio,
-                        1e6 * quality.myocardial_volume,
-                        1e6 * lv_volume,
-                        1e6 * rv_volume,
+                        millilitre_per_cubic_metre * quality.myocardial_volume,
+                        millilitre_per_cubic_metre * lv_volume,
+                        millilitre_per_cubic_metre * rv_volume,
                         mesh_seconds);
           }
       }

@@ -118,6 +118,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "movie",
+      "Assemble a coupled run's frames into an MP4 movie\n\n"
       "Assemble a coupled run's frames into an MP4 with ffmpeg: one series "
       "of RUN_DIR/images (--field calcium, displacement, S_ff, S_ss, S_nn, "
       "fibers, potential, pv_loop) or the paper's baseline figure as a "

@@ -74,6 +74,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "niederer",
+      "Niederer et al. 2011 benchmark: monodomain on a slab\n\n"
       "The Niederer et al. 2011 monodomain benchmark (20 x 7 x 3 mm slab, "
       "TTP06): one run per (dx, dt), "
       "activation times at P1-P9 and along the P1-P8 diagonal; writes "

@@ -16,6 +16,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "params",
+      "Print every scene entry: a complete, commented scene file\n\n"
       "Print every scene entry with its value, default, allowed values, unit "
       "and documentation: a complete, commented scene file. With SCENE, the "
       "values are that scene's.");

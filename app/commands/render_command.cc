@@ -3,8 +3,8 @@
 
 #include "app/exit_codes.h"
 
-#include "app/commands/size_option.h"
 #include "app/outputs/run_folder.h"
+#include "app/outputs/size_option.h"
 #include "render/backends/figure_renderer.h"
 #include "render/backends/png_file.h"
 #include "render/backends/surface_renderer.h"
@@ -25,6 +25,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "render",
+      "Render a run's frames again, or the surface of any .vtu\n\n"
       "Render frames again. RUN_DIR (a coupled run's folder): the run's "
       "frames from its saved states (vtu/*_surface_NNNN.vtu, traces.csv), "
       "identical to images/ with the run's settings, into "

@@ -3,9 +3,9 @@
 // (app/replay/replay_script.*).
 #include "app/commands/replay_command.h"
 
-#include "app/commands/size_option.h"
 #include "app/exit_codes.h"
 #include "app/outputs/run_folder.h"
+#include "app/outputs/size_option.h"
 #include "app/replay/replay_script.h"
 #include "app/replay/replay_server.h"
 
@@ -20,6 +20,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "replay",
+      "Replay a coupled run's saved states in the browser\n\n"
       "Interactive replay of a coupled run's saved states in the browser: a "
       "local web server serves one page showing frames drawn on the server "
       "(OSMesa) with a Dear ImGui interface (timeline with play/pause and "

@@ -41,6 +41,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "run",
+      "Run a scene: 0D circulation or the coupled 3D-0D model\n\n"
       "Run a scene: the closed-loop circulation with 0D ventricles, or with "
       "coupling/enabled = true the 3D-0D electromechanics (EP, activation, "
       "mechanics with the cavity volumes as constraints); writes "

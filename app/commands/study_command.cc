@@ -234,6 +234,7 @@ namespace app
   {
     CLI::App *command = app.add_subcommand(
       "study",
+      "Run one of the paper's studies: cross-fibers, fiber-methods\n\n"
       "Run one of the paper's studies as coupled 3D-0D runs, one per case: "
       "cross-fibers (Sec. 4.3: scenes/cross_fibers_{i,..,v}.prm, Tables 2-3) "
       "or fiber-methods (Sec. 4.4: scenes/fibers_{drbm,brbm,rrbm}.prm, Table "

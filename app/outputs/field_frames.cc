@@ -3,6 +3,7 @@
 
 #include "app/outputs/surface_figures.h"
 #include "render/backends/png_file.h"
+#include "solver/core/units.h"
 #include "solver/geometry/boundary_ids.h"
 #include "solver/geometry/boundary_surface.h"
 #include "solver/mechanics/nodal_fields.h"
@@ -16,6 +17,8 @@
 namespace app
 {
   namespace fs = std::filesystem;
+  using solver::core::kilopascal_per_pascal;
+  using solver::core::micromolar_per_millimolar;
   using solver::ep::MonodomainSolver;
   using solver::mechanics::MechanicsSolver;
 
@@ -126,7 +129,7 @@ namespace app
         return {{-limit, limit}};
       }
     const bool   stress    = field != "displacement";
-    const double scale     = stress ? 1e-3 : picture_scale;
+    const double scale     = stress ? kilopascal_per_pascal : picture_scale;
     const auto  &values    = surface.point_fields.at(stress ? field : "|d|");
     const auto [low, high] = std::minmax_element(values.begin(), values.end());
     if (!stress)
@@ -170,7 +173,7 @@ namespace app
       throw std::invalid_argument("no EP frame of '" + field + "'");
     solver::geometry::BoundarySurface in_uM = surface;
     for (double &value : in_uM.point_fields.at("Ca_i"))
-      value *= 1e3;
+      value *= micromolar_per_millimolar;
     const render::SurfaceMesh mesh =
       scalar_surface(in_uM, "Ca_i", "Ca_i", "uM");
     render::View3D view =
@@ -222,8 +225,11 @@ namespace app
                           "mm",
                           render::ColormapKind::sequential);
     if (field == "S_ff" || field == "S_ss" || field == "S_nn")
-      return scalar_frame(
-        field, 1e-3, field, "kPa", render::ColormapKind::diverging);
+      return scalar_frame(field,
+                          kilopascal_per_pascal,
+                          field,
+                          "kPa",
+                          render::ColormapKind::diverging);
     if (field != "fibers")
       throw std::invalid_argument("no mechanics frame of '" + field + "'");
 

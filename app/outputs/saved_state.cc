@@ -3,6 +3,7 @@
 
 #include "app/outputs/surface_figures.h"
 #include "render/backends/png_file.h"
+#include "solver/core/units.h"
 #include "solver/io/surface_vtu.h"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 namespace app
 {
   namespace fs = std::filesystem;
+  using solver::core::millisecond_per_second;
 
   namespace
   {
@@ -81,7 +83,10 @@ namespace app
   SavedState::when() const
   {
     char when[48];
-    std::snprintf(when, sizeof when, "t = %.0f ms", 1e3 * time);
+    std::snprintf(when,
+                  sizeof when,
+                  "t = %.0f ms",
+                  millisecond_per_second * time);
     return when;
   }
 
@@ -138,7 +143,8 @@ namespace app
                      render::SurfaceRenderer &renderer) const
   {
     if (&surface(field) == &ep)
-      return render_ep_frame(ep, field, 1e3 * ep_time, style, renderer);
+      return render_ep_frame(
+        ep, field, millisecond_per_second * ep_time, style, renderer);
     if (field == "fibers" && !has_fibers())
       throw std::runtime_error("state " + tag() + " has no fibers");
     return render_mechanics_frame(mechanics, field, when(), style, renderer);

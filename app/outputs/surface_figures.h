@@ -3,6 +3,7 @@
 #pragma once
 
 #include "render/core/scene3d.h"
+#include "solver/core/units.h"
 #include "solver/geometry/boundary_surface.h"
 #include "solver/io/surface_vtu.h"
 
@@ -12,7 +13,7 @@
 namespace app
 {
   /// Lengths in the pictures are in mm (the solver's are in m).
-  constexpr double picture_scale = 1e3;
+  constexpr double picture_scale = solver::core::millimetre_per_metre;
 
   /// The surface with one tag per triangle: its boundary id, named.
   render::SurfaceMesh

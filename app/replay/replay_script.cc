@@ -1,8 +1,8 @@
 // The replay's scripted mode: input events from a file, frames to PNG.
 #include "app/replay/replay_script.h"
 
-#include "app/commands/size_option.h"
 #include "app/exit_codes.h"
+#include "app/outputs/size_option.h"
 #include "app/replay/replay_page.h"
 #include "app/replay/replay_session.h"
 #include "render/backends/png_file.h"
@@ -16,6 +16,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <fstream>
 #include <functional>
@@ -79,9 +80,11 @@ namespace app
                 ReplaySession::parse_events(entry["events"], where + ".events");
             if (entry.contains("repeat"))
               {
+                // Checked at full width: a narrowing get<unsigned>() would
+                // wrap 2^32 + 1 to 1.
                 if (!entry["repeat"].is_number_unsigned() ||
-                    entry["repeat"].get<unsigned>() < 1 ||
-                    entry["repeat"].get<unsigned>() > 1000)
+                    entry["repeat"].get<std::uint64_t>() < 1 ||
+                    entry["repeat"].get<std::uint64_t>() > 1000)
                   throw std::invalid_argument(where + ".repeat: not 1 to 1000");
                 frame.repeat = entry["repeat"].get<unsigned>();
               }

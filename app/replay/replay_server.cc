@@ -3,8 +3,8 @@
 // hand it jobs.
 #include "app/replay/replay_server.h"
 
-#include "app/commands/size_option.h"
 #include "app/exit_codes.h"
+#include "app/outputs/size_option.h"
 #include "app/replay/replay_page.h"
 #include "app/replay/replay_session.h"
 #include "render/backends/png_file.h"

@@ -4,6 +4,7 @@
 #include "app/outputs/surface_figures.h"
 #include "render/core/axis_ticks.h"
 #include "solver/circulation/circulation_state.h"
+#include "solver/core/units.h"
 
 #include <imgui.h>
 
@@ -17,6 +18,7 @@
 namespace app
 {
   using solver::circulation::CirculationState;
+  using solver::core::millisecond_per_second;
 
   namespace
   {
@@ -419,7 +421,7 @@ namespace app
     ImGui::SameLine();
     if (shown)
       ImGui::Text("t = %.0f ms   state %u of %u",
-                  1e3 * shown->time,
+                  millisecond_per_second * shown->time,
                   view_.frame,
                   last);
     else
@@ -563,9 +565,10 @@ namespace app
     state["frame"]    = view_.frame;
     state["n_frames"] = run_.n_states();
     const auto found  = states_.find(view_.frame);
-    state["time_ms"]  = found == states_.end()
-                          ? nlohmann::json(nullptr)
-                          : nlohmann::json(1e3 * found->second.time);
+    state["time_ms"] =
+      found == states_.end()
+        ? nlohmann::json(nullptr)
+        : nlohmann::json(millisecond_per_second * found->second.time);
     state["field"]    = view_.field;
     state["playing"]  = view_.playing;
     state["slice"]    = view_.slice;

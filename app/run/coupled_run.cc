@@ -8,22 +8,16 @@
 #include "app/outputs/saved_state.h"
 #include "app/outputs/wall_outputs.h"
 #include "app/run/coupled_checkpoint.h"
-#include "app/run/limit_cycle_run.h"
+#include "app/run/limit_cycle_report.h"
 #include "app/run/signal_flag.h"
 #include "app/scene/scene_loading.h"
 #include "render/backends/figure_renderer.h"
 #include "render/backends/png_file.h"
-#include "solver/activation/active_force_model.h"
-#include "solver/activation/rdq18_ann.h"
 #include "solver/circulation/state_file.h"
 #include "solver/core/input_error.h"
 #include "solver/core/progress_reporter.h"
 #include "solver/core/units.h"
-#include "solver/coupling/electromechanics.h"
-#include "solver/coupling/reference_configuration.h"
-#include "solver/fibers/fiber_generator.h"
-#include "solver/geometry/biventricle_mesh.h"
-#include "solver/geometry/boundary_ids.h"
+#include "solver/coupling/coupled_model.h"
 #include "solver/io/atomic_file.h"
 
 #include <deal.II/base/data_out_base.h>
@@ -46,10 +40,30 @@ namespace app
     namespace fs = std::filesystem;
     using solver::circulation::CirculationState;
     using solver::circulation::CirculationTrace;
+    using solver::coupling::CoupledModel;
     using solver::coupling::Electromechanics;
-    using solver::geometry::CavityVolume;
     using solver::mechanics::NewtonDivergence;
-    namespace id = solver::geometry::boundary_id;
+
+    /// Omega_0's record in coupled_report.json.
+    nlohmann::ordered_json
+    reference_json(const solver::coupling::ReferenceRecovery &recovery)
+    {
+      nlohmann::ordered_json json;
+      json["resting_permissivity"] = recovery.resting_permissivity;
+      json["residual_tension_Pa"]  = recovery.residual_tension;
+      json["wall_s"]               = recovery.wall_time;
+      for (const auto &it : recovery.iterations)
+        {
+          json["mismatch_mm"].push_back(solver::core::millimetre_per_metre *
+                                        it.mismatch);
+          json["newton_iterations"].push_back(it.newton_iterations);
+        }
+      json["imaged_lv_volume_mL"] =
+        solver::core::millilitre_per_cubic_metre * recovery.imaged_lv_volume;
+      json["reference_lv_volume_mL"] =
+        solver::core::millilitre_per_cubic_metre * recovery.reference_lv_volume;
+      return json;
+    }
   } // namespace
 
   int
@@ -70,36 +84,21 @@ namespace app
     const solver::coupling::CouplingParameters &coupling = parameters.coupling;
 
     // 1. Meshes, the force model's weights: bad input before output.
-    dealii::parallel::distributed::Triangulation<3> mechanics_mesh(comm),
-      ep_mesh(comm);
-    std::optional<solver::activation::Rdq18Ann> network;
-    const auto &reference = coupling.reference_configuration;
+    std::optional<CoupledModel> coupled;
     try
       {
-        solver::geometry::BiventricleMesh(parameters.geometry)
-          .create(mechanics_mesh);
-        if (coupling.ep_refinements > 0)
-          solver::geometry::BiventricleMesh(parameters.geometry)
-            .create(ep_mesh);
-        network = solver::activation::Rdq18Ann::load(
-          parameters.activation.weights_folder);
-        if (reference.recover && mechanics_mesh.n_global_levels() > 1)
-          throw solver::core::InputError(
-            "coupling/reference configuration/recover",
-            "needs geometry/global refinements = 0 (Omega_0 moves the "
-            "vertices of the coarse mesh); refine with coupling/ep "
-            "refinements or a smaller geometry/mesh size");
+        coupled.emplace(parameters, comm);
       }
     catch (const solver::core::InputError &error)
       {
         say("error: " + std::string(scene.locate(error).what()));
         return bad_input;
       }
-    std::optional<solver::ep::Ttp06State> cells;
     if (parameters.electrophysiology.ionic_model ==
           solver::ep::MonodomainParameters::IonicModel::ttp06 &&
         parameters.ep_run.prepacing_beats > 0)
-      cells = prepaced_cell(parameters, comm);
+      coupled->set_cell_state(prepaced_cell(parameters, comm));
+    const auto &mechanics_mesh = coupled->mechanics_mesh();
 
     // 1b. Resuming: the records of the latest checkpoint, checked against
     // the scene before anything is computed.
@@ -137,73 +136,28 @@ namespace app
     // mesh, nested in it, is refined from Omega_0. A resumed run takes it
     // from the checkpoint.
     nlohmann::ordered_json report;
+    const auto            &reference = coupling.reference_configuration;
     if (record)
       {
         report = record->report;
         if (reference.recover)
-          {
-            solver::coupling::ReferenceConfiguration::move_vertices(
-              mechanics_mesh, record->coarse_vertices);
-            if (coupling.ep_refinements > 0)
-              solver::coupling::ReferenceConfiguration::move_vertices(
-                ep_mesh, record->coarse_vertices);
-          }
+          coupled->move_to_reference(record->coarse_vertices);
       }
     else if (reference.recover)
       {
-        const double calcium = cells
-                                 ? 1e3 * (*cells)[solver::ep::Ttp06State::Ca_i]
-                                 : parameters.activation.initial_calcium;
-        const double resting_permissivity =
-          solver::activation::Rdq18Ann::permissivity(
-            solver::activation::ActiveForceModel::steady_state(*network,
-                                                               calcium,
-                                                               2.2));
-        const double scale = reference.residual_tension * resting_permissivity;
-        const double ratio = reference.residual_contractility_ratio;
-        const auto   tension = [scale, ratio](const double xi_hat) {
-          return scale * (xi_hat + ratio * (1 - xi_hat));
-        };
         say("recovering the stress-free reference configuration (p~ = " +
             std::to_string(reference.lv_pressure) + " / " +
-            std::to_string(reference.rv_pressure) +
-            " Pa, T~_a P_0 = " + std::to_string(scale) + " Pa) ...");
-        // The LV cavity of the mesh as it is now (its lid follows the base).
-        const auto lv_volume = [&mechanics_mesh]() {
-          const std::set<dealii::types::boundary_id> lv{id::lv_endocardium};
-          return CavityVolume(lv,
-                              CavityVolume::lid_from_base(mechanics_mesh,
-                                                          lv,
-                                                          id::base))
-            .reference(mechanics_mesh);
-        };
-        const double imaged_lv = lv_volume();
+            std::to_string(reference.rv_pressure) + " Pa, T~_a P_0 = " +
+            std::to_string(coupled->residual_tension().first) + " Pa) ...");
         try
           {
-            const auto started = std::chrono::steady_clock::now();
-            const auto iterations =
-              solver::coupling::ReferenceConfiguration(reference,
-                                                       parameters.mechanics,
-                                                       parameters.fibers,
-                                                       tension)
-                .recover(mechanics_mesh);
-            auto &json                   = report["reference_configuration"];
-            json["resting_permissivity"] = resting_permissivity;
-            json["residual_tension_Pa"]  = scale;
-            json["wall_s"]               = std::chrono::duration<double>(
-                               std::chrono::steady_clock::now() - started)
-                               .count();
-            for (const auto &it : iterations)
-              {
-                json["mismatch_mm"].push_back(1e3 * it.mismatch);
-                json["newton_iterations"].push_back(it.newton_iterations);
-              }
-            json["imaged_lv_volume_mL"]    = 1e6 * imaged_lv;
-            json["reference_lv_volume_mL"] = 1e6 * lv_volume();
+            report["reference_configuration"] =
+              reference_json(coupled->recover_reference_configuration());
+            const auto        &json = report["reference_configuration"];
             std::ostringstream line;
-            line << "Omega_0 in " << iterations.size()
+            line << "Omega_0 in " << json["mismatch_mm"].size()
                  << " iterations (vertex mismatch "
-                 << 1e3 * iterations.back().mismatch << " mm), LV "
+                 << json["mismatch_mm"].back().get<double>() << " mm), LV "
                  << json["imaged_lv_volume_mL"].get<double>() << " -> "
                  << json["reference_lv_volume_mL"].get<double>() << " mL";
             say(line.str());
@@ -213,49 +167,19 @@ namespace app
             say("error: " + std::string(failure.what()));
             return run_failure;
           }
-        if (coupling.ep_refinements > 0)
-          solver::coupling::ReferenceConfiguration::move_vertices(
-            ep_mesh, mechanics_mesh.get_vertices());
       }
-    if (coupling.ep_refinements > 0)
-      ep_mesh.refine_global(coupling.ep_refinements);
-    const solver::fibers::FiberField fibers =
-      solver::fibers::FiberGenerator(mechanics_mesh, parameters.fibers)
-        .generate();
-    std::optional<solver::fibers::FiberField> fine_fibers;
-    if (coupling.ep_refinements > 0)
-      fine_fibers =
-        solver::fibers::FiberGenerator(ep_mesh, parameters.fibers).generate();
-    const std::set<dealii::types::boundary_id> lv{id::lv_endocardium};
-    const std::set<dealii::types::boundary_id> rv{id::rv_endocardium_free_wall,
-                                                  id::rv_endocardium_septum};
-    const solver::coupling::ElectromechanicsSetup setup{
-      parameters.electrophysiology,
-      parameters.mechanics,
-      parameters.activation,
-      *network,
-      parameters.circulation,
-      coupling,
-      parameters.time.heartbeat_period,
-      fibers,
-      fine_fibers ? *fine_fibers : fibers,
-      CavityVolume(lv,
-                   CavityVolume::lid_or_from_base(
-                     parameters.geometry.lv_lid, mechanics_mesh, lv, id::base)),
-      CavityVolume(rv,
-                   CavityVolume::lid_or_from_base(
-                     parameters.geometry.rv_lid, mechanics_mesh, rv, id::base)),
-      cells};
+    coupled->refine_and_generate_fibers();
+    const solver::fibers::FiberField &fibers = coupled->fibers();
+
     // 3. The model at the circulation's state, inflated to its V_LV, V_RV
     // (Sec. 2.3); again for the restart of the limit-cycle procedure.
-    std::unique_ptr<Electromechanics> model;
+    Electromechanics *model = nullptr;
     // The inflation's (V [mL], p [mmHg]) per step: a simulated EDPVR.
     std::array<std::vector<solver::circulation::PressureVolumeSample>, 2> edpvr;
     const auto start_model = [&](const CirculationState &state) -> int {
       try
         {
-          model.reset();
-          model = std::make_unique<Electromechanics>(setup, state);
+          model = &coupled->start(state);
         }
       catch (const solver::core::InputError &error)
         {
@@ -265,19 +189,16 @@ namespace app
       const std::array<double, 2> unloaded = model->volumes_mL();
       try
         {
-          const auto inflation  = model->inflate_to_end_diastole();
-          unsigned   iterations = 0;
-          for (const auto &step : inflation)
-            {
-              iterations += step.newton.iterations;
-              for (unsigned k = 0; k < 2; ++k)
-                edpvr[k].push_back(
-                  {0,
-                   1e6 * step.volumes[k],
-                   step.pressures[k] / solver::core::pascal_per_mmhg});
-            }
+          const solver::coupling::Inflation inflation  = coupled->inflate();
+          unsigned                          iterations = 0;
+          for (const auto &step : inflation.steps)
+            iterations += step.newton.iterations;
+          for (unsigned k = 0; k < 2; ++k)
+            edpvr[k].insert(edpvr[k].end(),
+                            inflation.edpvr[k].begin(),
+                            inflation.edpvr[k].end());
           report["inflation"] = {
-            {"steps", inflation.size()},
+            {"steps", inflation.steps.size()},
             {"newton_iterations", iterations},
             {"lv_pressure_mmHg", model->pressures_mmHg()[0]},
             {"rv_pressure_mmHg", model->pressures_mmHg()[1]}};
@@ -307,7 +228,7 @@ namespace app
         // the limit-cycle procedure (both done before it was written).
         try
           {
-            model = std::make_unique<Electromechanics>(setup, initial_state);
+            model = &coupled->start(initial_state);
             checkpoints.read_model(*checkpoint, *model);
           }
         catch (const solver::core::InputError &error)
@@ -322,9 +243,9 @@ namespace app
     // 3b. The limit cycle by the 3D-0D-3D procedure (Sec. 3.3).
     if (coupling.limit_cycle.emulator && !record)
       {
-        LimitCycleApproach approach =
+        const solver::coupling::LimitCycleApproach approach =
           approach_limit_cycle(*model, parameters, edpvr, is_root);
-        report["limit_cycle"] = approach.report;
+        report["limit_cycle"] = limit_cycle_report(approach);
         if (!approach.failure.empty())
           {
             // What exists: the procedure's report.
@@ -417,14 +338,13 @@ namespace app
       const auto mechanics_surface =
         gather_mechanics_surface(mechanics_mesh, model->mechanics(), &fibers);
       const auto ep_surface =
-        gather_ep_surface(coupling.ep_refinements > 0 ? ep_mesh
-                                                      : mechanics_mesh,
-                          model->electrophysiology());
+        gather_ep_surface(coupled->ep_mesh(), model->electrophysiology());
       if (is_root)
         {
           const SavedState state{frame,
                                  model->time(),
-                                 1e-3 * model->electrophysiology().time(),
+                                 solver::core::second_per_millisecond *
+                                   model->electrophysiology().time(),
                                  mechanics_surface,
                                  ep_surface};
           state.write(out);

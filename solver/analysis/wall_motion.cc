@@ -1,6 +1,7 @@
 // LFS, WT and the stress statistics of the deformed biventricle.
 #include "solver/analysis/wall_motion.h"
 
+#include "solver/core/units.h"
 #include "solver/geometry/boundary_ids.h"
 
 #include <deal.II/base/mpi.h>
@@ -14,9 +15,9 @@ namespace solver::analysis
 {
   namespace
   {
-    namespace id         = geometry::boundary_id;
-    constexpr double mm  = 1e-3;
-    constexpr double kPa = 1e3;
+    namespace id = geometry::boundary_id;
+    using core::metre_per_millimetre;
+    using core::pascal_per_kilopascal;
 
     /// Face tags of the slice.
     enum : std::uint8_t
@@ -180,8 +181,10 @@ namespace solver::analysis
     AssertThrow(radii[3] > 0,
                 dealii::ExcMessage("wall motion: no epicardium on the "
                                    "mid-ventricular slice"));
-    sample.apico_basal_length = (base[0] / base[1] - apex_z) / mm;
-    sample.wall_thickness = (radii[2] / radii[3] - radii[0] / radii[1]) / mm;
+    sample.apico_basal_length =
+      (base[0] / base[1] - apex_z) / metre_per_millimetre;
+    sample.wall_thickness =
+      (radii[2] / radii[3] - radii[0] / radii[1]) / metre_per_millimetre;
 
     // Stress statistics from the cell averages.
     const mechanics::MechanicsSolver::CellFields fields =
@@ -201,10 +204,11 @@ namespace solver::analysis
               lo = std::min(lo, s);
               hi = std::max(hi, s);
             }
-        sample.stress[a] = {{dealii::Utilities::MPI::sum(sum, comm) /
-                               dealii::Utilities::MPI::sum(volume, comm) / kPa,
-                             dealii::Utilities::MPI::min(lo, comm) / kPa,
-                             dealii::Utilities::MPI::max(hi, comm) / kPa}};
+        sample.stress[a] = {
+          {dealii::Utilities::MPI::sum(sum, comm) /
+             dealii::Utilities::MPI::sum(volume, comm) / pascal_per_kilopascal,
+           dealii::Utilities::MPI::min(lo, comm) / pascal_per_kilopascal,
+           dealii::Utilities::MPI::max(hi, comm) / pascal_per_kilopascal}};
       }
     return sample;
   }

@@ -1,6 +1,7 @@
 // Scene entries of the coupled 3D-0D model (subsection "coupling").
 #pragma once
 
+#include "solver/core/units.h"
 #include "solver/coupling/reference_configuration.h"
 #include "solver/coupling/volume_constrained_mechanics.h"
 
@@ -38,7 +39,7 @@ namespace solver::coupling
     double
     time_step(const double tau) const
     {
-      return 1e-3 * substeps * tau;
+      return core::second_per_millisecond * substeps * tau;
     }
     /// Mechano-electric feedback: the monodomain on the deformed
     /// configuration, J F^-1 D F^-T with F recovered from d^n after every

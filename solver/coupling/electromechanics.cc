@@ -3,6 +3,7 @@
 
 #include "solver/core/units.h"
 #include "solver/io/binary_archive.h"
+#include "solver/numerics/load_continuation.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
@@ -17,7 +18,7 @@ namespace solver::coupling
   namespace
   {
     constexpr double mmHg       = core::pascal_per_mmhg;
-    constexpr double millilitre = 1e-6; // m^3
+    constexpr double millilitre = core::cubic_metre_per_millilitre;
     /// Above this end-diastolic pressure an inflation target is declared
     /// unreachable [mmHg].
     constexpr double max_diastolic_pressure_mmHg = 50;
@@ -42,7 +43,8 @@ namespace solver::coupling
 
     // Every heartbeat is paced (the stimuli repeat with T_hb).
     ep::MonodomainParameters ep_parameters = setup.electrophysiology;
-    ep_parameters.pacing_period            = 1e3 * setup.heartbeat_period;
+    ep_parameters.pacing_period =
+      core::millisecond_per_second * setup.heartbeat_period;
     ep_ =
       std::make_unique<ep::MonodomainSolver>(ep_parameters, setup.ep_fibers);
     if (setup.cell_state)
@@ -60,11 +62,11 @@ namespace solver::coupling
     calcium_       = calcium_transfer_->values(ep_->calcium());
     double resting = 0;
     for (double &c : calcium_)
-      resting += (c *= 1e3); // mM -> uM
+      resting += (c *= core::micromolar_per_millimolar);
     resting =
-      dealii::Utilities::MPI::sum(resting, MPI_COMM_WORLD) /
+      dealii::Utilities::MPI::sum(resting, communicator()) /
       std::max(1.0,
-               dealii::Utilities::MPI::sum(double(n_points), MPI_COMM_WORLD));
+               dealii::Utilities::MPI::sum(double(n_points), communicator()));
     force_->initialize(resting > 0 ? resting : setup.activation.initial_calcium,
                        2.2);
     sl_.assign(n_points, 2.2);
@@ -85,6 +87,15 @@ namespace solver::coupling
 
   Electromechanics::~Electromechanics() = default;
 
+  namespace
+  {
+    /// The inflation passed max_diastolic_pressure_mmHg.
+    struct OutOfReach : std::runtime_error
+    {
+      using std::runtime_error::runtime_error;
+    };
+  } // namespace
+
   std::vector<ConstrainedStepReport>
   Electromechanics::inflate_to_end_diastole()
   {
@@ -100,43 +111,39 @@ namespace solver::coupling
               0.0);
     // Volume steps; a step whose Newton solve fails is halved (at most 6
     // times over the inflation), from the last accepted state.
-    double   fraction = 0, step = 1.0 / coupling_.inflation_steps;
-    unsigned halvings = 0;
-    while (fraction < 1 - 1e-12)
+    try
       {
-        const double next = std::min(1.0, fraction + step);
-        try
-          {
+        numerics::LoadContinuation(coupling_.inflation_steps)
+          .run([&](const double next) {
             reports.push_back(constrained_->solve_step(
               0,
               {{start[0] + next * (target[0] - start[0]),
                 start[1] + next * (target[1] - start[1])}}));
-            fraction = next;
-          }
-        catch (const mechanics::NewtonDivergence &)
-          {
-            if (++halvings > 6)
+            // Diastolic pressures stay below a few tens of mmHg even in
+            // heart failure: a target that needs more is out of this
+            // geometry's reach (and Newton would only fail later, slowly).
+            const std::array<double, 2> p = pressures_mmHg();
+            if (std::max(p[0], p[1]) > max_diastolic_pressure_mmHg)
               {
-                mechanics_->set_quasi_static(quasi_static);
-                throw;
+                std::ostringstream message;
+                message << "the inflation passed "
+                        << max_diastolic_pressure_mmHg << " mmHg (p_LV " << p[0]
+                        << ", p_RV " << p[1] << " mmHg at " << 100 * next
+                        << " % of the volume change)";
+                throw OutOfReach(message.str());
               }
-            step *= 0.5;
-            continue;
-          }
-        // Diastolic pressures stay below a few tens of mmHg even in heart
-        // failure: a target that needs more is out of this geometry's reach
-        // (and Newton would only fail later, slowly).
-        const std::array<double, 2> p = pressures_mmHg();
-        if (std::max(p[0], p[1]) > max_diastolic_pressure_mmHg)
-          {
-            mechanics_->set_quasi_static(quasi_static);
-            std::ostringstream message;
-            message << "the inflation passed " << max_diastolic_pressure_mmHg
-                    << " mmHg (p_LV " << p[0] << ", p_RV " << p[1]
-                    << " mmHg at " << 100 * fraction
-                    << " % of the volume change)";
-            throw mechanics::NewtonDivergence(message.str(), {});
-          }
+          });
+      }
+    catch (const OutOfReach &failure)
+      {
+        // Not a failed step to halve: the target itself is out of reach.
+        mechanics_->set_quasi_static(quasi_static);
+        throw mechanics::NewtonDivergence(failure.what(), {});
+      }
+    catch (...)
+      {
+        mechanics_->set_quasi_static(quasi_static);
+        throw;
       }
     mechanics_->set_quasi_static(quasi_static);
     // The static solves leave d^n = d^{n-1}: the dynamic run starts at rest.
@@ -197,7 +204,7 @@ namespace solver::coupling
   {
     calcium_ = calcium_transfer_->values(ep_->calcium());
     for (double &c : calcium_)
-      c *= 1e3; // mM -> uM
+      c *= core::micromolar_per_millimolar;
     const std::vector<double> stretch = mechanics_->fiber_stretch();
     for (unsigned q = 0; q < sl_.size(); ++q)
       sl_[q] = reference_sl_ * stretch[q];
@@ -296,7 +303,7 @@ namespace solver::coupling
     double largest = 0;
     for (const double T : mechanics_->active_tension())
       largest = std::max(largest, T);
-    return dealii::Utilities::MPI::max(largest, MPI_COMM_WORLD);
+    return dealii::Utilities::MPI::max(largest, communicator());
   }
 
   double
@@ -305,9 +312,9 @@ namespace solver::coupling
     double sum = 0;
     for (const double c : calcium_)
       sum += c;
-    return dealii::Utilities::MPI::sum(sum, MPI_COMM_WORLD) /
+    return dealii::Utilities::MPI::sum(sum, communicator()) /
            std::max(1.0,
                     dealii::Utilities::MPI::sum(double(calcium_.size()),
-                                                MPI_COMM_WORLD));
+                                                communicator()));
   }
 } // namespace solver::coupling

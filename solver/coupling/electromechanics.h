@@ -174,6 +174,13 @@ namespace solver::coupling
     }
 
   private:
+    /// The communicator of the mechanics mesh (every 3D field's).
+    MPI_Comm
+    communicator() const
+    {
+      return mechanics_->dof_handler().get_communicator();
+    }
+
     void
     update_activation();
     /// MEF: the EP matrices from the current displacement.

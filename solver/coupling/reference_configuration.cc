@@ -2,6 +2,7 @@
 #include "solver/coupling/reference_configuration.h"
 
 #include "solver/core/input_error.h"
+#include "solver/core/units.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/mechanics/mechanics_solver.h"
 
@@ -102,9 +103,9 @@ namespace solver::coupling
     residual_tension             = prm.get_double("residual active tension");
     residual_contractility_ratio = prm.get_double("residual contractility "
                                                   "ratio");
-    tolerance                    = 1e-3 * prm.get_double("tolerance");
-    max_iterations               = prm.get_integer("max iterations");
-    load_steps                   = prm.get_integer("load steps");
+    tolerance      = core::metre_per_millimetre * prm.get_double("tolerance");
+    max_iterations = prm.get_integer("max iterations");
+    load_steps     = prm.get_integer("load steps");
     prm.leave_subsection();
     prm.leave_subsection();
     if (!(tolerance > 0))
@@ -180,8 +181,9 @@ namespace solver::coupling
     std::ostringstream message;
     message << "the stress-free reference configuration did not converge in "
             << parameters_.max_iterations << " iterations (vertex mismatch "
-            << 1e3 * iterations.back().mismatch << " mm, tolerance "
-            << 1e3 * parameters_.tolerance << " mm)";
+            << core::millimetre_per_metre * iterations.back().mismatch
+            << " mm, tolerance "
+            << core::millimetre_per_metre * parameters_.tolerance << " mm)";
     throw std::runtime_error(message.str());
   }
 

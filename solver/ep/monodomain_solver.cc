@@ -2,7 +2,10 @@
 // monodomain solver; placement of the paper's five-site pacing protocol.
 #include "solver/ep/monodomain_solver.h"
 
+#include "solver/numerics/amg.h"
+
 #include "solver/core/input_error.h"
+#include "solver/core/units.h"
 #include "solver/ep/ttp06_kernel.h"
 #include "solver/geometry/boundary_ids.h"
 #include "solver/io/parallel_vtu.h"
@@ -35,8 +38,6 @@ namespace solver::ep
     /// The 2-point Gauss rule integrates the Q1 mass and stiffness exactly
     /// on parallelepipeds with constant coefficients.
     constexpr unsigned n_quadrature_points_1d = 2;
-
-    constexpr double millimetres_per_metre = 1e3;
 
     /**
      * sigma / (chi C_m) in m^2/ms for sigma [mS/cm], chi [1/cm] and
@@ -206,7 +207,7 @@ namespace solver::ep
 
         Stimulus stimulus;
         stimulus.shape        = Stimulus::Shape::sphere;
-        stimulus.centre       = centre * millimetres_per_metre;
+        stimulus.centre       = centre * core::millimetre_per_metre;
         stimulus.radius       = protocol.radius;
         stimulus.lower_corner = stimulus.centre;
         stimulus.upper_corner = stimulus.centre;
@@ -307,7 +308,7 @@ namespace solver::ep
       {
         std::vector<unsigned> inside;
         for (unsigned i = 0; i < n_owned; ++i)
-          if (stimulus.contains(nodes[i] * millimetres_per_metre))
+          if (stimulus.contains(nodes[i] * core::millimetre_per_metre))
             inside.push_back(i);
         if (dealii::Utilities::MPI::sum(inside.size(), communicator_) == 0)
           throw core::InputError(
@@ -513,15 +514,11 @@ namespace solver::ep
 
     if (alpha != preconditioner_alpha_ || rebuild_preconditioner_)
       {
-        dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-        amg_data.elliptic              = true;
-        amg_data.higher_order_elements = false;
-        amg_data.smoother_sweeps       = 1;
-        amg_data.aggregation_threshold = 0.02;
-        preconditioner_.initialize(system_matrix_, amg_data);
+        preconditioner_.initialize(system_matrix_,
+                                   numerics::elliptic_amg_data(1, false));
         preconditioner_alpha_   = alpha;
         rebuild_preconditioner_ = false;
-        fresh_n_iterations_     = 0;
+        cg_reuse_.forget();
       }
   }
 
@@ -577,9 +574,10 @@ namespace solver::ep
     update_activation_times(previous_potential_);
 
     last_n_iterations_ = control.last_step();
-    if (fresh_n_iterations_ == 0)
-      fresh_n_iterations_ = last_n_iterations_;
-    else if (last_n_iterations_ > 1.5 * fresh_n_iterations_ + 2)
+    // The first solve after a set-up (or after one of no iterations) is the
+    // fresh count.
+    cg_reuse_.count(last_n_iterations_, cg_reuse_.fresh_iterations() == 0);
+    if (cg_reuse_.worn_out())
       rebuild_preconditioner_ = true;
     total_n_iterations_ += last_n_iterations_;
     ++n_steps_;

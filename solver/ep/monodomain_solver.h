@@ -6,6 +6,8 @@
 #include "solver/ep/monodomain_parameters.h"
 #include "solver/fibers/fiber_field.h"
 
+#include "solver/numerics/preconditioner_reuse.h"
+
 #include <deal.II/base/function.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
@@ -247,12 +249,12 @@ namespace solver::ep
     dealii::TrilinosWrappers::SparseMatrix    system_matrix_;
     dealii::TrilinosWrappers::PreconditionAMG preconditioner_;
     double system_alpha_; ///< alpha of system_matrix_, 0: not built
-    /// CG iterations right after the AMG set-up; a later deformation keeps
-    /// the AMG while CG needs at most 1.5 times as many (plus 2).
-    unsigned fresh_n_iterations_     = 0;
-    double   preconditioner_alpha_   = 0; ///< alpha the AMG was built for
-    bool     rebuild_preconditioner_ = true;
-    bool     matrices_assembled_;
+    /// A later deformation keeps the AMG while CG needs at most 1.5 times
+    /// (plus 2) its iterations right after the set-up.
+    numerics::PreconditionerReuse cg_reuse_{1.5, 2};
+    double preconditioner_alpha_   = 0; ///< alpha the AMG was built for
+    bool   rebuild_preconditioner_ = true;
+    bool   matrices_assembled_;
 
     std::unique_ptr<Ttp06Kernel> cells_;
 

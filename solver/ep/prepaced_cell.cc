@@ -15,7 +15,7 @@ namespace solver::ep
   {
     Ttp06Protocol protocol;
     protocol.dt      = electrophysiology.time_step;
-    protocol.period  = 1e3 * heartbeat_period;
+    protocol.period  = core::millisecond_per_second * heartbeat_period;
     protocol.n_beats = ep_run.prepacing_beats;
     PrepacedCell result;
     result.state   = Ttp06State::initial();

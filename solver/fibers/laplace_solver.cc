@@ -1,6 +1,8 @@
 // Assembly and AMG-preconditioned CG for the rule-based Laplace problems.
 #include "solver/fibers/laplace_solver.h"
 
+#include "solver/numerics/amg.h"
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -201,13 +203,8 @@ namespace solver::fibers
     matrix.compress(dealii::VectorOperation::add);
     rhs.compress(dealii::VectorOperation::add);
 
-    dealii::TrilinosWrappers::PreconditionAMG                 amg;
-    dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-    amg_data.elliptic              = true;
-    amg_data.higher_order_elements = false;
-    amg_data.smoother_sweeps       = 2;
-    amg_data.aggregation_threshold = 0.02;
-    amg.initialize(matrix, amg_data);
+    dealii::TrilinosWrappers::PreconditionAMG amg;
+    amg.initialize(matrix, numerics::elliptic_amg_data(2, false));
 
     Vector                solution(locally_owned_, communicator_);
     dealii::SolverControl control(max_iterations_, tolerance_ * rhs.l2_norm());

@@ -2,6 +2,7 @@
 #include "solver/geometry/biventricle_mesh.h"
 
 #include "solver/core/input_error.h"
+#include "solver/core/units.h"
 #include "solver/geometry/boundary_ids.h"
 
 #include <deal.II/base/mpi.h>
@@ -325,7 +326,7 @@ namespace solver::geometry
       vertices[i] = Point<3>(mesh.coordinates[3 * i],
                              mesh.coordinates[3 * i + 1],
                              mesh.coordinates[3 * i + 2]) *
-                    1e-3;
+                    core::metre_per_millimetre;
     std::vector<dealii::CellData<3>> cells(mesh.hexahedra.size() / 8);
     std::size_t                      n_inverted = 0, first_inverted = 0;
     for (std::size_t c = 0; c < cells.size(); ++c)
@@ -389,11 +390,13 @@ namespace solver::geometry
               {
                 bool on_base = true;
                 for (unsigned v = 0; v < 4; ++v)
-                  on_base = on_base && std::abs(1e3 * face->vertex(v)[2] -
+                  on_base = on_base && std::abs(core::millimetre_per_metre *
+                                                  face->vertex(v)[2] -
                                                 parameters_.base_height) < 1e-6;
-                face->set_boundary_id(classify(parameters_,
-                                               Point<3>(1e3 * face->center()),
-                                               on_base));
+                face->set_boundary_id(classify(
+                  parameters_,
+                  Point<3>(core::millimetre_per_metre * face->center()),
+                  on_base));
               }
             else
               {

@@ -2,6 +2,7 @@
 #include "solver/geometry/cavity_volume.h"
 
 #include "solver/core/input_error.h"
+#include "solver/core/units.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -157,7 +158,9 @@ namespace solver::geometry
     dealii::Tensor<1, 3> h;
     for (unsigned d = 0; d < 3; ++d)
       h[d] = g[3 + d];
-    return {dealii::Point<3>(1e-3 * g[0], 1e-3 * g[1], 1e-3 * g[2]),
+    return {dealii::Point<3>(core::metre_per_millimetre * g[0],
+                             core::metre_per_millimetre * g[1],
+                             core::metre_per_millimetre * g[2]),
             h / h.norm()};
   }
 

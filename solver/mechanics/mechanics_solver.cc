@@ -13,6 +13,8 @@
 #include "solver/io/parallel_vtu.h"
 #include "solver/io/vector_archive.h"
 #include "solver/mechanics/stress_indicators.h"
+#include "solver/numerics/amg.h"
+#include "solver/numerics/load_continuation.h"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
@@ -940,8 +942,7 @@ namespace solver::mechanics
     dealii::Timer timer;
     const bool    direct  = parameters_.newton.direct_solver;
     const bool    rebuild = (direct ? !direct_solver_ : !preconditioner_) ||
-                         !reuse_preconditioner_ ||
-                         last_gmres_iterations_ > 1.5 * fresh_gmres_iterations_;
+                         !reuse_preconditioner_ || gmres_reuse_.worn_out();
     if (rebuild && parameters_.newton.direct_solver)
       {
         direct_control_ = std::make_unique<dealii::SolverControl>(1, 0);
@@ -956,61 +957,16 @@ namespace solver::mechanics
       }
     else if (rebuild)
       {
-        dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
-        data.elliptic              = true;
-        data.higher_order_elements = parameters_.degree > 1;
-        data.smoother_sweeps       = 2;
-        data.aggregation_threshold = 0.02;
-        std::vector<std::vector<bool>> constant_modes;
-        dealii::DoFTools::extract_constant_modes(dof_handler_,
-                                                 dealii::ComponentMask(),
-                                                 constant_modes);
-        data.constant_modes = constant_modes;
-        // The near-null space of elasticity: the three translations deal.II
-        // sets up, plus the three infinitesimal rotations about the centre.
-        Teuchos::ParameterList              list;
-        std::unique_ptr<Epetra_MultiVector> translations;
-        data.set_parameters(list, translations, tangent_.trilinos_matrix());
-        rigid_body_modes_ = std::make_unique<Epetra_MultiVector>(
-          tangent_.trilinos_matrix().RowMap(), 6);
-        const dealii::IndexSet &owned = dof_handler_.locally_owned_dofs();
-        std::vector<dealii::types::global_dof_index> dofs(
-          fe_.n_dofs_per_cell());
-        const std::vector<Point<3>> &support = fe_.get_unit_support_points();
-        dealii::FEValues<3>          points(*mapping_,
-                                   fe_,
-                                   dealii::Quadrature<3>(support),
-                                   dealii::update_quadrature_points);
-        for (const auto &cell : dof_handler_.active_cell_iterators())
-          if (cell->is_locally_owned())
-            {
-              points.reinit(cell);
-              cell->get_dof_indices(dofs);
-              for (unsigned i = 0; i < dofs.size(); ++i)
-                if (owned.is_element(dofs[i]))
-                  {
-                    const unsigned row = owned.index_within_set(dofs[i]);
-                    const unsigned c   = fe_.system_to_component_index(i).first;
-                    const Tensor<1, 3> x =
-                      points.quadrature_point(i) - rigid_body_centre_;
-                    for (unsigned m = 0; m < 3; ++m)
-                      (*rigid_body_modes_)[m][row] = m == c ? 1.0 : 0.0;
-                    // Rotations about z, x, y: (-y, x, 0), (0, -z, y), (z, 0,
-                    // -x).
-                    const double rz[3]           = {-x[1], x[0], 0};
-                    const double rx[3]           = {0, -x[2], x[1]};
-                    const double ry[3]           = {x[2], 0, -x[0]};
-                    (*rigid_body_modes_)[3][row] = rz[c];
-                    (*rigid_body_modes_)[4][row] = rx[c];
-                    (*rigid_body_modes_)[5][row] = ry[c];
-                  }
-            }
-        list.set("null space: type", "pre-computed");
-        list.set("null space: dimension", 6);
-        list.set("null space: vectors", rigid_body_modes_->Values());
         preconditioner_ =
           std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
-        preconditioner_->initialize(tangent_, list);
+        numerics::initialize_elasticity_amg(
+          *preconditioner_,
+          tangent_,
+          numerics::elliptic_amg_data(2, parameters_.degree > 1),
+          dof_handler_,
+          *mapping_,
+          rigid_body_centre_,
+          rigid_body_modes_);
         report.preconditioner_time += timer.wall_time();
         timer.restart();
       }
@@ -1025,7 +981,7 @@ namespace solver::mechanics
     const unsigned max_iterations =
       rebuild ? parameters_.newton.max_linear_iterations
               : std::min<unsigned>(parameters_.newton.max_linear_iterations,
-                                   2 * fresh_gmres_iterations_ + 10);
+                                   2 * gmres_reuse_.fresh_iterations() + 10);
     dealii::SolverControl       control(max_iterations,
                                   parameters_.newton.linear_tolerance *
                                     rhs.l2_norm());
@@ -1061,9 +1017,7 @@ namespace solver::mechanics
       }
     report.linear_solve_time += timer.wall_time();
     constraints_.distribute(increment);
-    last_gmres_iterations_ = control.last_step();
-    if (rebuild)
-      fresh_gmres_iterations_ = control.last_step();
+    gmres_reuse_.count(control.last_step(), rebuild);
     return control.last_step();
   }
 
@@ -1248,30 +1202,18 @@ namespace solver::mechanics
   {
     std::vector<NewtonReport> reports;
     const double              lv_start = lv_pressure_, rv_start = rv_pressure_;
-    double                    s = 0, ds = 1.0 / std::max(1u, n_steps);
-    unsigned                  n_halvings = 0;
-    while (s < 1 - 1e-12)
-      {
-        const double next = std::min(1.0, s + ds);
-        set_pressures(lv_start + next * (lv_pressure - lv_start),
-                      rv_start + next * (rv_pressure - rv_start));
-        try
-          {
-            reports.push_back(solve_static());
-          }
-        catch (const NewtonDivergence &)
-          {
-            if (++n_halvings > 6)
-              throw;
-            ds *= 0.5;
-            set_pressures(lv_start + s * (lv_pressure - lv_start),
-                          rv_start + s * (rv_pressure - rv_start));
-            continue;
-          }
-        s = next;
+    const auto                load = [&](const double fraction) {
+      set_pressures(lv_start + fraction * (lv_pressure - lv_start),
+                    rv_start + fraction * (rv_pressure - rv_start));
+    };
+    numerics::LoadContinuation(n_steps).run(
+      [&](const double next) {
+        load(next);
+        reports.push_back(solve_static());
         if (after_step)
           after_step(lv_pressure_, rv_pressure_);
-      }
+      },
+      load);
     return reports;
   }
 

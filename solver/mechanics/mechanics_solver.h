@@ -9,6 +9,8 @@
 #include "solver/mechanics/guccione_material.h"
 #include "solver/mechanics/material_frame.h"
 #include "solver/mechanics/mechanics_parameters.h"
+#include "solver/numerics/newton_report.h"
+#include "solver/numerics/preconditioner_reuse.h"
 
 #include <deal.II/base/point.h>
 #include <deal.II/distributed/tria.h>
@@ -60,32 +62,8 @@ namespace solver::mechanics
     biventricle();
   };
 
-  /// One Newton solve: the residual norm before each iteration and after the
-  /// last, the GMRES iterations and line-search step of each iteration.
-  struct NewtonReport
-  {
-    std::vector<double>   residual_norms;
-    std::vector<unsigned> linear_iterations;
-    std::vector<double>   step_lengths;
-    unsigned              iterations = 0;
-    bool                  converged  = false;
-    double                wall_time  = 0; ///< [s]
-    /// Wall time split [s]: assembly (residual and tangent, line search
-    /// included), AMG set-up, GMRES.
-    double assembly_time = 0, preconditioner_time = 0, linear_solve_time = 0;
-  };
-
-  /// Newton did not converge: where and when, for the one-line message.
-  class NewtonDivergence : public std::runtime_error
-  {
-  public:
-    NewtonDivergence(const std::string &message, NewtonReport failed)
-        : std::runtime_error(message)
-        , report(std::move(failed))
-    {
-    }
-    NewtonReport report;
-  };
+  using numerics::NewtonDivergence;
+  using numerics::NewtonReport;
 
   /**
    * Solves, at each time step t^{n+1} (paper eq. (8), BDF1),
@@ -407,9 +385,9 @@ namespace solver::mechanics
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> preconditioner_;
     std::unique_ptr<dealii::SolverControl>                     direct_control_;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect>    direct_solver_;
-    bool     reuse_preconditioner_   = false;
-    unsigned fresh_gmres_iterations_ = 0; ///< right after the last set-up
-    unsigned last_gmres_iterations_  = 0;
+    bool reuse_preconditioner_ = false;
+    /// Renewed when GMRES needs 1.5 times its count right after the set-up.
+    numerics::PreconditionerReuse gmres_reuse_{1.5};
     /// Near-null space of the AMG (kept alive while ML refers to it) and
     /// the centre of its rotations (the mesh's bounding-box centre).
     std::unique_ptr<Epetra_MultiVector> rigid_body_modes_;

@@ -8,6 +8,7 @@
 
 #include "solver/core/input_error.h"
 #include "solver/mechanics/mechanics_solver.h"
+#include "solver/numerics/load_continuation.h"
 #include "solver/verification/land2015_problems.h"
 
 #include <deal.II/distributed/tria.h>
@@ -168,38 +169,35 @@ namespace solver::verification::land2015
                 solver.active_tension().end(),
                 fraction * active_tension);
     };
-    double   fraction = 0, step = 1.0 / benchmark_case.load_steps;
-    unsigned n_halvings = 0;
+    numerics::LoadContinuation continuation(benchmark_case.load_steps);
     try
       {
-        while (fraction < 1 - 1e-12)
-          {
-            const double next = std::min(1.0, fraction + step);
+        continuation.run(
+          [&](const double next) {
             apply_load(next);
+            NewtonReport report;
             try
               {
-                const NewtonReport report = solver.solve_static();
-                fraction                  = next;
-                result.load_fractions.push_back(fraction);
-                result.newton_iterations.push_back(report.iterations);
-                result.total_newton_iterations += report.iterations;
-                result.max_newton_iterations =
-                  std::max(result.max_newton_iterations, report.iterations);
+                report = solver.solve_static();
               }
             catch (const NewtonDivergence &)
               {
                 ++result.n_rejected_steps;
-                if (++n_halvings > 6)
-                  throw;
-                step *= 0.5;
-                apply_load(fraction);
+                throw;
               }
-          }
+            result.load_fractions.push_back(next);
+            result.newton_iterations.push_back(report.iterations);
+            result.total_newton_iterations += report.iterations;
+            result.max_newton_iterations =
+              std::max(result.max_newton_iterations, report.iterations);
+          },
+          apply_load);
         result.converged = true;
       }
     catch (const NewtonDivergence &failure)
       {
-        result.failure = "load fraction " + std::to_string(fraction) +
+        result.failure = "load fraction " +
+                         std::to_string(continuation.fraction()) +
                          " reached; " + failure.what();
       }
 

@@ -2,6 +2,7 @@
 // times sampled at points by Q1 interpolation across ranks.
 #include "solver/verification/niederer_benchmark.h"
 
+#include "solver/core/units.h"
 #include "solver/ep/monodomain_solver.h"
 
 #include <deal.II/base/bounding_box.h>
@@ -24,7 +25,7 @@ namespace solver::verification
 
   namespace
   {
-    constexpr double            metres_per_millimetre = 1e-3;
+    using core::metre_per_millimetre;
     const std::array<double, 3> slab_size_mm{{20, 7, 3}};
 
     /**
@@ -159,7 +160,7 @@ namespace solver::verification
       std::vector<unsigned>(n_cells.begin(), n_cells.end()),
       dealii::Point<3>(0, 0, 0),
       dealii::Point<3>(slab_size_mm[0], slab_size_mm[1], slab_size_mm[2]) *
-        metres_per_millimetre);
+        metre_per_millimetre);
     triangulation.refine_global(n_refinements);
 
     dealii::Tensor<1, 3> e_x, e_y, e_z;
@@ -182,14 +183,14 @@ namespace solver::verification
 
     std::vector<dealii::Point<3>> samples;
     for (const dealii::Point<3> &point : niederer_points())
-      samples.push_back(point * metres_per_millimetre);
+      samples.push_back(point * metre_per_millimetre);
     const dealii::Point<3> &p1 = niederer_points()[0];
     const dealii::Point<3> &p8 = niederer_points()[7];
     for (unsigned k = 0; k < n_niederer_diagonal_samples; ++k)
       {
         const double           s = k / double(n_niederer_diagonal_samples - 1);
         const dealii::Point<3> point = p1 + s * (p8 - p1);
-        samples.push_back(point * metres_per_millimetre);
+        samples.push_back(point * metre_per_millimetre);
         result.diagonal_distance.push_back(s * p1.distance(p8));
       }
     const std::vector<double> times =

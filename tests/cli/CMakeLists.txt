@@ -5,9 +5,9 @@ set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 function(heartloop_cli_test name)
-  cmake_parse_arguments(ARG "ONE_LINE" "EXIT;STDOUT;STDERR;ABSENT;PRESENT;PRESENT_MATCHES" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_LINE" "EXIT;STDOUT;NOT_STDOUT;STDERR;ABSENT;PRESENT;PRESENT_MATCHES" "ARGS" ${ARGN})
   set(defines -DEXIT=${ARG_EXIT})
-  foreach(key STDOUT STDERR ABSENT PRESENT PRESENT_MATCHES)
+  foreach(key STDOUT NOT_STDOUT STDERR ABSENT PRESENT PRESENT_MATCHES)
     if(DEFINED ARG_${key})
       list(APPEND defines "-D${key}=${ARG_${key}}")
     endif()
@@ -27,6 +27,18 @@ heartloop_cli_test(help EXIT 0 ARGS --help STDOUT "Exit codes: 0 success, 1 run 
 foreach(command run params compare mesh fibers render ep niederer mechanics land2015 study movie replay)
   heartloop_cli_test(help_${command} EXIT 0 ARGS ${command} --help STDOUT "Usage:.*${command}")
 endforeach()
+# heartloop --help lists the commands (in app/main.cc's order) with one
+# line each, a short summary; no line of the list 100 characters or longer
+# (the paragraph is the command's own --help, above its options).
+set(listing "\nSubcommands:\n")
+foreach(command run params compare mesh fibers ep niederer land2015 render mechanics study movie replay)
+  string(APPEND listing "  ${command} +[A-Z][^\n]*\n")
+endforeach()
+string(REPEAT "[^\n]" 97 long_line)
+heartloop_cli_test(help_one_line_per_command EXIT 0 ARGS --help
+  STDOUT "${listing}\n$" NOT_STDOUT "\n  [a-z]${long_line}")
+heartloop_cli_test(help_run_paragraph EXIT 0 ARGS run --help
+  STDOUT "^Run a scene: [^\n]+\n\nRun a scene: the closed-loop circulation with 0D ventricles, [^\n]*--resume continues it[.]\nUsage:.*run.*\nOptions:\n")
 heartloop_cli_test(no_command EXIT 2 ARGS STDERR "heartloop: error:")
 heartloop_cli_test(unknown_command EXIT 2 ARGS frobnicate STDERR "heartloop: error:")
 heartloop_cli_test(run_without_scene EXIT 2 ARGS run STDERR "SCENE is required")

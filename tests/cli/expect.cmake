@@ -1,5 +1,5 @@
 # Runs a command and checks its exit code, its output and the files it left.
-#   cmake -DEXIT=<code> [-DSTDOUT=<regex>] [-DSTDERR=<regex>]
+#   cmake -DEXIT=<code> [-DSTDOUT=<regex>] [-DNOT_STDOUT=<regex>] [-DSTDERR=<regex>]
 #         [-DONE_LINE_STDERR=ON] [-DABSENT=<path>] [-DPRESENT=<path>]
 #         [-DPRESENT_MATCHES=<regex>]   (the PRESENT file's content)
 #         -P expect.cmake -- <command> <arguments...>
@@ -26,6 +26,9 @@ if(NOT "${code}" STREQUAL "${EXIT}")
 endif()
 if(DEFINED STDOUT AND NOT out MATCHES "${STDOUT}")
   message(FATAL_ERROR "stdout does not match: ${STDOUT}")
+endif()
+if(DEFINED NOT_STDOUT AND out MATCHES "${NOT_STDOUT}")
+  message(FATAL_ERROR "stdout matches what it must not: ${NOT_STDOUT}")
 endif()
 if(DEFINED STDERR AND NOT err MATCHES "${STDERR}")
   message(FATAL_ERROR "stderr does not match: ${STDERR}")

@@ -3,14 +3,16 @@
 // volumes, every step meets the volume constraints, the total blood volume
 // (0D compartments + 3D cavities) is conserved, the 0D state is the same
 // on every rank, and the wall-motion probe measures the reference geometry.
-// Runs on 1 and 2 ranks.
+// The same run on a nested EP mesh (coupling/ep refinements = 1): 8 times
+// the cells, the calcium transferred to the mechanics points, the same
+// constraints met. Runs on 1 and 2 ranks.
 #include "solver/coupling/electromechanics.h"
 
 #include "solver/analysis/wall_motion.h"
 
+#include "app/scene/heartloop_parameters.h"
 #include "solver/activation/rdq18_ann.h"
 #include "solver/core/scene.h"
-#include "solver/coupling/model_parameters.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
@@ -20,20 +22,30 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace
 {
   using solver::coupling::Electromechanics;
   using solver::geometry::CavityVolume;
 
-  TEST(Electromechanics, ShortCoupledRunMeetsConstraintsAndConservesBlood)
+  /// The coarse biventricle's short coupled run (tetrahedra of
+  /// @p mesh_size mm), the EP on the mechanics mesh refined
+  /// @p ep_refinements times.
+  solver::coupling::ModelParameters
+  short_run_parameters(const unsigned     ep_refinements,
+                       const std::string &mesh_size = "5")
   {
-    solver::core::Scene scene(solver::coupling::ModelParameters::declare);
-    solver::coupling::ModelParameters parameters;
+    // A scene file users run: it also holds the app's subsections (plots).
+    solver::core::Scene      scene(app::HeartloopParameters::declare);
+    app::HeartloopParameters parameters;
     scene.read("scenes/biventricle.prm");
-    scene.override_entry("geometry/mesh size=5");
-    scene.override_entry("coupling/ep refinements=0");
+    scene.override_entry("geometry/mesh size=" + mesh_size);
+    scene.override_entry("coupling/ep refinements=" +
+                         std::to_string(ep_refinements));
     scene.override_entry("coupling/substeps=10");
     scene.override_entry("coupling/inflation steps=1");
     scene.override_entry("electrophysiology/time step=0.1");
@@ -42,6 +54,13 @@ namespace
     scene.override_entry("circulation/initial state/V_LV=80");
     scene.override_entry("circulation/initial state/V_RV=86");
     parameters.parse(scene);
+    return parameters;
+  }
+
+  TEST(Electromechanics, ShortCoupledRunMeetsConstraintsAndConservesBlood)
+  {
+    const solver::coupling::ModelParameters parameters =
+      short_run_parameters(0);
 
     const MPI_Comm comm = MPI_COMM_WORLD;
     // ep refinements = 0: the EP runs on the mechanics mesh itself.
@@ -113,6 +132,145 @@ namespace
     EXPECT_NEAR(model.time(), 2e-3, 1e-12);
 
     // The replicated 0D state agrees on all ranks.
+    for (const double value : model.circulation_state().values)
+      EXPECT_EQ(dealii::Utilities::MPI::max(value, comm),
+                dealii::Utilities::MPI::min(value, comm));
+  }
+
+  /// The smallest and largest owned entry of @p v over all ranks.
+  std::array<double, 2>
+  range_of(const dealii::TrilinosWrappers::MPI::Vector &v)
+  {
+    double low = std::numeric_limits<double>::max(), high = -low;
+    for (const auto i : v.locally_owned_elements())
+      {
+        low  = std::min(low, v[i]);
+        high = std::max(high, v[i]);
+      }
+    return {{dealii::Utilities::MPI::min(low, MPI_COMM_WORLD),
+             dealii::Utilities::MPI::max(high, MPI_COMM_WORLD)}};
+  }
+
+  TEST(Electromechanics, NestedEpMeshShortRunMeetsConstraints)
+  {
+    // The nested EP mesh has 8 times the cells: a coarser mechanics mesh
+    // (10 mm, the LV wall's thickness) keeps the test short.
+    solver::coupling::ModelParameters parameters =
+      short_run_parameters(1, "10");
+    ASSERT_EQ(parameters.coupling.ep_refinements, 1u);
+
+    // As heartloop run builds them: the EP mesh is the mechanics mesh
+    // refined (nested), with fibers of its own.
+    const MPI_Comm                                  comm = MPI_COMM_WORLD;
+    dealii::parallel::distributed::Triangulation<3> mechanics_mesh(comm),
+      ep_mesh(comm);
+    solver::geometry::BiventricleMesh(parameters.geometry)
+      .create(mechanics_mesh);
+    solver::geometry::BiventricleMesh(parameters.geometry).create(ep_mesh);
+    ep_mesh.refine_global(parameters.coupling.ep_refinements);
+    const auto fibers =
+      solver::fibers::FiberGenerator(mechanics_mesh, parameters.fibers)
+        .generate();
+    const auto ep_fibers =
+      solver::fibers::FiberGenerator(ep_mesh, parameters.fibers).generate();
+    const auto network =
+      solver::activation::Rdq18Ann::load(parameters.activation.weights_folder);
+    namespace id = solver::geometry::boundary_id;
+    const std::set<dealii::types::boundary_id> lv{id::lv_endocardium};
+    const std::set<dealii::types::boundary_id> rv{id::rv_endocardium_free_wall,
+                                                  id::rv_endocardium_septum};
+    // End-diastolic volumes 10 % above this mesh's unloaded cavities.
+    using solver::circulation::CirculationState;
+    CirculationState &initial = parameters.circulation.initial_state;
+    initial[CirculationState::V_LV] =
+      1.1e6 *
+      CavityVolume(lv,
+                   CavityVolume::lid_from_base(mechanics_mesh, lv, id::base))
+        .reference(mechanics_mesh);
+    initial[CirculationState::V_RV] =
+      1.1e6 *
+      CavityVolume(rv,
+                   CavityVolume::lid_from_base(mechanics_mesh, rv, id::base))
+        .reference(mechanics_mesh);
+    const solver::coupling::ElectromechanicsSetup setup{
+      parameters.electrophysiology,
+      parameters.mechanics,
+      parameters.activation,
+      network,
+      parameters.circulation,
+      parameters.coupling,
+      parameters.time.heartbeat_period,
+      fibers,
+      ep_fibers,
+      CavityVolume(lv,
+                   CavityVolume::lid_from_base(mechanics_mesh, lv, id::base)),
+      CavityVolume(rv,
+                   CavityVolume::lid_from_base(mechanics_mesh, rv, id::base)),
+      std::nullopt};
+    Electromechanics model(setup, parameters.circulation.initial_state);
+
+    // The EP runs on the fine mesh: 8 times the cells of the mechanics.
+    const auto &ep_tria =
+      model.electrophysiology().dof_handler().get_triangulation();
+    EXPECT_EQ(&ep_tria,
+              &static_cast<const dealii::Triangulation<3> &>(ep_mesh));
+    EXPECT_EQ(ep_tria.n_global_active_cells(),
+              8 * mechanics_mesh.n_global_active_cells());
+
+    // At rest every EP node holds the same calcium: the transfer gives it
+    // at every mechanics quadrature point [mM -> uM].
+    const std::array<double, 2> resting =
+      range_of(model.electrophysiology().calcium());
+    EXPECT_EQ(resting[0], resting[1]);
+    EXPECT_GT(resting[0], 0);
+    // (The mean of ~10^5 equal numbers: its sum's round-off.)
+    EXPECT_NEAR(model.mean_calcium(),
+                1e3 * resting[0],
+                1e-10 * 1e3 * resting[0]);
+
+    model.inflate_to_end_diastole();
+    const std::array<double, 2> v0 = model.volumes_mL();
+    EXPECT_NEAR(v0[0],
+                model.circulation_state()[CirculationState::V_LV],
+                1e-6 * v0[0]);
+    EXPECT_NEAR(v0[1],
+                model.circulation_state()[CirculationState::V_RV],
+                1e-6 * v0[1]);
+    const double blood = model.total_blood_volume();
+
+    for (unsigned n = 0; n < 2; ++n)
+      {
+        const auto report = model.step();
+        EXPECT_TRUE(report.newton.converged);
+        ASSERT_FALSE(report.volume_errors.empty());
+        EXPECT_LE(report.volume_errors.back(),
+                  parameters.coupling.saddle_point.volume_tolerance);
+        // The 3D cavities hold the 0D model's volumes (the constraints).
+        const std::array<double, 2> v = model.volumes_mL();
+        const auto                 &c = model.circulation_state();
+        for (const double x : v)
+          EXPECT_TRUE(std::isfinite(x));
+        const double tolerance =
+          parameters.coupling.saddle_point.volume_tolerance;
+        EXPECT_NEAR(v[0],
+                    c[CirculationState::V_LV],
+                    tolerance * c[CirculationState::V_LV]);
+        EXPECT_NEAR(v[1],
+                    c[CirculationState::V_RV],
+                    tolerance * c[CirculationState::V_RV]);
+        for (const double p : model.pressures_mmHg())
+          {
+            EXPECT_TRUE(std::isfinite(p));
+            EXPECT_GT(p, 0);
+          }
+        EXPECT_NEAR(model.total_blood_volume(), blood, 1e-6 * blood);
+        // Q1 interpolation of the fine calcium: between its nodal extremes.
+        const std::array<double, 2> calcium =
+          range_of(model.electrophysiology().calcium());
+        EXPECT_GE(model.mean_calcium(), 1e3 * calcium[0] * (1 - 1e-12));
+        EXPECT_LE(model.mean_calcium(), 1e3 * calcium[1] * (1 + 1e-12));
+      }
+    EXPECT_NEAR(model.time(), 2e-3, 1e-12);
     for (const double value : model.circulation_state().values)
       EXPECT_EQ(dealii::Utilities::MPI::max(value, comm),
                 dealii::Utilities::MPI::min(value, comm));

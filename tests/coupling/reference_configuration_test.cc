@@ -5,8 +5,8 @@
 // fibers) lands on the imaged vertices. Runs on 1 and 2 ranks.
 #include "solver/coupling/reference_configuration.h"
 
+#include "app/scene/heartloop_parameters.h"
 #include "solver/core/scene.h"
-#include "solver/coupling/model_parameters.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
@@ -29,8 +29,9 @@ namespace
   solver::coupling::ModelParameters
   coarse_parameters()
   {
-    solver::core::Scene scene(solver::coupling::ModelParameters::declare);
-    solver::coupling::ModelParameters parameters;
+    // A scene file users run: it also holds the app's subsections (plots).
+    solver::core::Scene      scene(app::HeartloopParameters::declare);
+    app::HeartloopParameters parameters;
     scene.read("scenes/demo.prm");
     parameters.parse(scene);
     return parameters;

@@ -1,5 +1,5 @@
 // --size WxH.
-#include "app/commands/size_option.h"
+#include "app/outputs/size_option.h"
 
 #include <sstream>
 #include <stdexcept>
