@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Set-up (scripts/setup.sh), then the default scene, scenes/demo.prm: one
+# Set-up (scripts/setup.sh, building the executable only: no tests), then
+# the default scene, scenes/demo.prm: one
 # heartbeat of the coupled 3D-0D model on a coarse biventricle, on every core
 # (about 10 minutes on 2; --oversubscribe: nproc may count hardware threads).
 # The last line printed is the output folder, with
 # report.md, plots/, images/ and electromechanics.pvd (ParaView).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/scripts/setup.sh"
+"$root/scripts/setup.sh" heartloop
 cd "$root"
 if [ "$(id -u)" -eq 0 ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12 packages), configures and builds
-# heartloop (Release) in build/. Idempotent: installed packages, an existing
-# configuration and up-to-date targets are skipped.
+# heartloop (Release) in build/: every target, or only the targets named as
+# arguments (run-demo.sh: `setup.sh heartloop`, the executable alone).
+# Idempotent: installed packages, an existing configuration and up-to-date
+# targets are skipped.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
@@ -37,4 +39,8 @@ fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DHEARTLOOP_WERROR=ON >&2
 fi
-cmake --build "$build" -j "$(nproc)" >&2
+if [ $# -gt 0 ]; then
+  cmake --build "$build" -j "$(nproc)" --target "$@" >&2
+else
+  cmake --build "$build" -j "$(nproc)" >&2
+fi
