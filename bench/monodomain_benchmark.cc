@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 using namespace solver::ep;
+using namespace solver::verification;
 
 namespace
 {

@@ -10,6 +10,7 @@
 #include <cmath>
 
 using namespace solver::ep;
+using namespace solver::verification;
 
 TEST(NiedererParallel, SameActivationTimesOnOneAndAllRanks)
 {

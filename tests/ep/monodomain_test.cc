@@ -23,6 +23,7 @@
 #include <limits>
 
 using namespace solver::ep;
+using namespace solver::verification;
 using Triangulation = dealii::parallel::distributed::Triangulation<3>;
 
 namespace
