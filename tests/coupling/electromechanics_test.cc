@@ -8,6 +8,8 @@
 // constraints met. Runs on 1 and 2 ranks.
 #include "solver/coupling/electromechanics.h"
 
+#include "solver/coupling/coupled_model.h"
+
 #include "solver/analysis/wall_motion.h"
 
 #include "app/scene/heartloop_parameters.h"
@@ -159,23 +161,14 @@ namespace
       short_run_parameters(1, "10");
     ASSERT_EQ(parameters.coupling.ep_refinements, 1u);
 
-    // As heartloop run builds them: the EP mesh is the mechanics mesh
-    // refined (nested), with fibers of its own.
-    const MPI_Comm                                  comm = MPI_COMM_WORLD;
-    dealii::parallel::distributed::Triangulation<3> mechanics_mesh(comm),
-      ep_mesh(comm);
-    solver::geometry::BiventricleMesh(parameters.geometry)
-      .create(mechanics_mesh);
-    solver::geometry::BiventricleMesh(parameters.geometry).create(ep_mesh);
-    ep_mesh.refine_global(parameters.coupling.ep_refinements);
-    const auto fibers =
-      solver::fibers::FiberGenerator(mechanics_mesh, parameters.fibers)
-        .generate();
-    const auto ep_fibers =
-      solver::fibers::FiberGenerator(ep_mesh, parameters.fibers).generate();
-    const auto network =
-      solver::activation::Rdq18Ann::load(parameters.activation.weights_folder);
-    namespace id = solver::geometry::boundary_id;
+    // As heartloop run builds them (CoupledModel): the EP mesh is the
+    // mechanics mesh refined (nested), with fibers of its own.
+    const MPI_Comm                 comm = MPI_COMM_WORLD;
+    solver::coupling::CoupledModel coupled(parameters, comm);
+    coupled.refine_and_generate_fibers();
+    const auto &mechanics_mesh = coupled.mechanics_mesh();
+    const auto &ep_mesh        = coupled.ep_mesh();
+    namespace id               = solver::geometry::boundary_id;
     const std::set<dealii::types::boundary_id> lv{id::lv_endocardium};
     const std::set<dealii::types::boundary_id> rv{id::rv_endocardium_free_wall,
                                                   id::rv_endocardium_septum};
@@ -192,22 +185,7 @@ namespace
       CavityVolume(rv,
                    CavityVolume::lid_from_base(mechanics_mesh, rv, id::base))
         .reference(mechanics_mesh);
-    const solver::coupling::ElectromechanicsSetup setup{
-      parameters.electrophysiology,
-      parameters.mechanics,
-      parameters.activation,
-      network,
-      parameters.circulation,
-      parameters.coupling,
-      parameters.time.heartbeat_period,
-      fibers,
-      ep_fibers,
-      CavityVolume(lv,
-                   CavityVolume::lid_from_base(mechanics_mesh, lv, id::base)),
-      CavityVolume(rv,
-                   CavityVolume::lid_from_base(mechanics_mesh, rv, id::base)),
-      std::nullopt};
-    Electromechanics model(setup, parameters.circulation.initial_state);
+    Electromechanics &model = coupled.start(initial);
 
     // The EP runs on the fine mesh: 8 times the cells of the mechanics.
     const auto &ep_tria =

@@ -5,9 +5,10 @@
 #include "solver/io/surface_vtu.h"
 #include "solver/io/vtu_surface_reader.h"
 
+#include "tests/support/temporary_folder.h"
+
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -23,33 +24,13 @@ namespace
   namespace fs = std::filesystem;
   using solver::io::QuadSurface;
 
-  /// A fresh folder under the system's temporary directory, removed with
-  /// everything in it.
-  class TemporaryFolder
+  /// This file's temporary folders.
+  struct TemporaryFolder : test_support::TemporaryFolder
   {
-  public:
     TemporaryFolder()
-        : path_(
-            fs::temp_directory_path() /
-            ("heartloop_io_test_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+        : test_support::TemporaryFolder("io_test")
     {
-      fs::remove_all(path_);
-      fs::create_directories(path_);
     }
-    ~TemporaryFolder()
-    {
-      std::error_code ignored;
-      fs::remove_all(path_, ignored);
-    }
-    const fs::path &
-    path() const
-    {
-      return path_;
-    }
-
-  private:
-    fs::path path_;
   };
 
   /// A 2 x 1 strip of quadrilaterals in 3D (6 points), not in a plane, with

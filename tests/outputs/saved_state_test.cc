@@ -8,9 +8,10 @@
 #include "solver/circulation/circulation_simulation.h"
 #include "solver/core/input_error.h"
 
+#include "tests/support/temporary_folder.h"
+
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -27,33 +28,13 @@ namespace
   using solver::circulation::CirculationTrace;
   using solver::geometry::BoundarySurface;
 
-  /// A fresh folder under the system's temporary directory, removed with
-  /// everything in it.
-  class TemporaryFolder
+  /// This file's temporary folders.
+  struct TemporaryFolder : test_support::TemporaryFolder
   {
-  public:
     TemporaryFolder()
-        : path_(
-            fs::temp_directory_path() /
-            ("heartloop_outputs_test_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+        : test_support::TemporaryFolder("outputs_test")
     {
-      fs::remove_all(path_);
-      fs::create_directories(path_);
     }
-    ~TemporaryFolder()
-    {
-      std::error_code ignored;
-      fs::remove_all(path_, ignored);
-    }
-    const fs::path &
-    path() const
-    {
-      return path_;
-    }
-
-  private:
-    fs::path path_;
   };
 
   /// A value that needs all 17 digits, different for every (seed, i).

@@ -7,9 +7,10 @@
 
 #include "solver/core/input_error.h"
 
+#include "tests/support/temporary_folder.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -25,36 +26,21 @@ namespace
   using solver::core::InputError;
   using Type = InputEvent::Type;
 
-  /// A fresh folder under the system's temporary directory, removed with
-  /// everything in it.
-  class TemporaryFolder
+  /// This file's temporary folders.
+  struct TemporaryFolder : test_support::TemporaryFolder
   {
-  public:
     TemporaryFolder()
-        : path_(
-            fs::temp_directory_path() /
-            ("heartloop_replay_test_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+        : test_support::TemporaryFolder("replay_test")
     {
-      fs::remove_all(path_);
-      fs::create_directories(path_);
-    }
-    ~TemporaryFolder()
-    {
-      std::error_code ignored;
-      fs::remove_all(path_, ignored);
     }
 
     /// @p text as the file @p name in the folder.
     fs::path
     file(const std::string &name, const std::string &text) const
     {
-      std::ofstream(path_ / name) << text;
-      return path_ / name;
+      std::ofstream(path() / name) << text;
+      return path() / name;
     }
-
-  private:
-    fs::path path_;
   };
 
   /// read_script() refuses @p text naming the file, @p line (0: none
