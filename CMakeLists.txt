@@ -91,9 +91,9 @@ add_library(heartloop_core STATIC
 heartloop_setup_dealii_target(heartloop_core)
 target_link_libraries(heartloop_core heartloop_io nlohmann_json::nlohmann_json)
 
-# Shared numerics: AMG set-ups, preconditioner reuse, load continuation,
-# the Newton report.
-add_library(heartloop_numerics STATIC solver/numerics/amg.cc)
+# Shared numerics: Newton's method, AMG set-ups, preconditioner reuse, load
+# continuation.
+add_library(heartloop_numerics STATIC solver/numerics/amg.cc solver/numerics/newton_solver.cc)
 heartloop_setup_dealii_target(heartloop_numerics)
 
 add_library(heartloop_circulation STATIC
@@ -164,6 +164,9 @@ set_source_files_properties(solver/mechanics/guccione_material.cc solver/mechani
 add_library(heartloop_mechanics STATIC
   solver/mechanics/mechanics_parameters.cc
   solver/mechanics/mechanics_solver.cc
+  solver/mechanics/mechanics_assembly.cc
+  solver/mechanics/mechanics_output.cc
+  solver/mechanics/mechanics_checkpoint.cc
   solver/mechanics/nodal_fields.cc)
 heartloop_setup_dealii_target(heartloop_mechanics)
 target_link_libraries(heartloop_mechanics heartloop_mechanics_material heartloop_numerics heartloop_fibers heartloop_core)

@@ -34,6 +34,10 @@ heartloop_unit_test(circulation_tests DEALII ON
           circulation/ventricle_emulator_test.cc
   LIBRARIES heartloop_circulation heartloop_analysis)
 
+heartloop_unit_test(numerics_tests DEALII ON
+  SOURCES numerics/newton_solver_test.cc
+  LIBRARIES heartloop_numerics)
+
 heartloop_unit_test(core_tests DEALII ON
   SOURCES core/scene_test.cc core/progress_reporter_test.cc core/binary_archive_test.cc
   LIBRARIES heartloop_core)

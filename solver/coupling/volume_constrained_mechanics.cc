@@ -3,6 +3,7 @@
 #include "solver/coupling/volume_constrained_mechanics.h"
 
 #include "solver/core/units.h"
+#include "solver/numerics/newton_solver.h"
 
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/solver_control.h>
@@ -43,63 +44,238 @@ namespace solver::coupling
     return result;
   }
 
+  /// Newton's method on (d, p_LV, p_RV) for one step; the iterate is the
+  /// ghosted displacement and the multipliers pressures_.
+  class VolumeConstrainedMechanics::NewtonStep : public numerics::NewtonProblem
+  {
+  public:
+    NewtonStep(VolumeConstrainedMechanics  &problem,
+               const double                 time_step,
+               const std::array<double, 2> &target_volumes,
+               ConstrainedStepReport       &result,
+               const Vector                &start)
+        : problem_(problem)
+        , mechanics_(problem.mechanics_)
+        , time_step_(time_step)
+        , target_volumes_(target_volumes)
+        , result_(result)
+        , iterate_(start)
+        , current_(mechanics_.dof_handler().locally_owned_dofs(),
+                   mechanics_.dof_handler().get_communicator())
+        , candidate_(current_)
+    {
+      current_ = iterate_;
+    }
+
+    /// The ghosted iterate.
+    const Vector &
+    iterate() const
+    {
+      return iterate_;
+    }
+
+    /// Assembles r_d, its tangent and the volume constraints at the iterate.
+    bool
+    linearize(NewtonReport &report) override
+    {
+      dealii::Timer assembly;
+      mechanics_.set_pressures(problem_.pressures_[0], problem_.pressures_[1]);
+      if (!mechanics_.assemble_system(iterate_, true))
+        return false;
+      for (unsigned k = 0; k < 2; ++k)
+        if (problem_.cavities_[k])
+          volume_residual_[k] =
+            problem_.cavities_[k]->displaced_with_gradient(
+              mechanics_.dof_handler(), iterate_, gradients_[k]) -
+            target_volumes_[k];
+      report.assembly_time += assembly.wall_time();
+      return true;
+    }
+
+    /// (delta d, delta p_LV, delta p_RV) by the Schur complement.
+    unsigned
+    solve_for_direction(NewtonReport &report) override
+    {
+      // The three solves share the preconditioner of the first.
+      Vector rhs(mechanics_.residual());
+      rhs *= -1;
+      unsigned n_linear = mechanics_.solve_tangent(rhs, increment_, report);
+      std::array<Vector, 2> w;
+      for (unsigned k = 0; k < 2; ++k)
+        if (problem_.cavities_[k])
+          n_linear +=
+            mechanics_.solve_tangent(mechanics_.pressure_load(k), w[k], report);
+
+      // The Schur complement: sum_k (g_j . w_k) dp_k = g_j . v + V_j -
+      // target_j.
+      const auto &g       = gradients_;
+      const bool  lv      = problem_.cavities_[0].has_value();
+      const bool  rv      = problem_.cavities_[1].has_value();
+      pressure_increment_ = {{0, 0}};
+      if (lv && rv)
+        {
+          const double a00 = g[0] * w[0], a01 = g[0] * w[1];
+          const double a10 = g[1] * w[0], a11 = g[1] * w[1];
+          const double b0     = g[0] * increment_ + volume_residual_[0];
+          const double b1     = g[1] * increment_ + volume_residual_[1];
+          const double det    = a00 * a11 - a01 * a10;
+          pressure_increment_ = {
+            {(b0 * a11 - a01 * b1) / det, (a00 * b1 - a10 * b0) / det}};
+        }
+      else
+        for (unsigned k = 0; k < 2; ++k)
+          if (problem_.cavities_[k])
+            pressure_increment_[k] =
+              (g[k] * increment_ + volume_residual_[k]) / (g[k] * w[k]);
+      for (unsigned k = 0; k < 2; ++k)
+        if (problem_.cavities_[k])
+          increment_.add(-pressure_increment_[k], w[k]);
+      return n_linear;
+    }
+
+    const Vector &
+    displacement_increment() const
+    {
+      return increment_;
+    }
+
+    const std::array<double, 2> &
+    pressure_increment() const
+    {
+      return pressure_increment_;
+    }
+
+    /// Halving keeps J > 0 only (the paper's plain Newton): any admissible
+    /// trial passes.
+    bool
+    evaluate_trial(const double alpha, NewtonReport &report) override
+    {
+      candidate_ = current_;
+      candidate_.add(alpha, increment_);
+      mechanics_.set_pressures(problem_.pressures_[0] +
+                                 alpha * pressure_increment_[0],
+                               problem_.pressures_[1] +
+                                 alpha * pressure_increment_[1]);
+      iterate_ = candidate_;
+      dealii::Timer assembly;
+      const bool    admissible = mechanics_.assemble_system(iterate_, false);
+      report.assembly_time += assembly.wall_time();
+      return admissible;
+    }
+
+    void
+    accept_trial(const double alpha) override
+    {
+      const double tolerance = problem_.parameters_.increment_tolerance;
+      small_increment_ =
+        alpha * increment_.l2_norm() <= tolerance * candidate_.l2_norm();
+      for (unsigned k = 0; k < 2; ++k)
+        {
+          const double dp = alpha * pressure_increment_[k];
+          problem_.pressures_[k] += dp;
+          small_increment_ =
+            small_increment_ &&
+            std::abs(dp) <=
+              tolerance * std::max(std::abs(problem_.pressures_[k]), mmHg);
+        }
+      current_ = candidate_;
+    }
+
+    double
+    residual_norm() const override
+    {
+      return mechanics_.residual().l2_norm();
+    }
+
+    /// Keeps the volumes of the iterate in result.volumes and its volume
+    /// error in result.volume_errors.
+    bool
+    converged(const NewtonReport &report) override
+    {
+      double error = 0;
+      for (unsigned k = 0; k < 2; ++k)
+        if (problem_.cavities_[k])
+          {
+            result_.volumes[k] =
+              problem_.cavities_[k]->displaced(mechanics_.dof_handler(),
+                                               iterate_);
+            error = std::max(error,
+                             std::abs(result_.volumes[k] - target_volumes_[k]) /
+                               std::abs(target_volumes_[k]));
+          }
+      result_.volume_errors.push_back(error);
+      if (report.iterations == 0)
+        return false;
+
+      const double      r = report.residual_norms.back();
+      static const bool verbose =
+        std::getenv("HEARTLOOP_NEWTON_LOG") != nullptr;
+      if (verbose && dealii::Utilities::MPI::this_mpi_process(
+                       mechanics_.dof_handler().get_communicator()) == 0)
+        std::fprintf(stderr,
+                     "  coupled newton %u: |r_d| %.3e, volume error %.2e, "
+                     "p %.4g %.4g mmHg, step %.3g, %u GMRES\n",
+                     report.iterations,
+                     r,
+                     error,
+                     problem_.pressures_[0] / mmHg,
+                     problem_.pressures_[1] / mmHg,
+                     report.step_lengths.back(),
+                     report.linear_iterations.back());
+      const mechanics::NewtonParameters &newton =
+        mechanics_.parameters().newton;
+      return (small_increment_ || r <= newton.absolute_tolerance ||
+              r <= newton.residual_tolerance * report.residual_norms.front()) &&
+             error <= problem_.parameters_.volume_tolerance;
+    }
+
+    /// Restores the multipliers of the step's start.
+    std::string
+    failure(const std::string &why, const NewtonReport &report) override
+    {
+      mechanics_.set_pressures(result_.pressures[0], result_.pressures[1]);
+      std::ostringstream message;
+      message << "coupling: volume-constrained Newton " << why
+              << " at t = " << mechanics_.time() + time_step_ << " s after "
+              << report.iterations << " iterations (residual "
+              << (report.residual_norms.empty() ? 0
+                                                : report.residual_norms.back())
+              << " N, volume error "
+              << (result_.volume_errors.empty() ? 0
+                                                : result_.volume_errors.back())
+              << ")";
+      return message.str();
+    }
+
+  private:
+    VolumeConstrainedMechanics  &problem_;
+    mechanics::MechanicsSolver  &mechanics_;
+    const double                 time_step_;
+    const std::array<double, 2> &target_volumes_;
+    ConstrainedStepReport       &result_;
+    Vector                       iterate_; ///< ghosted
+    Vector                       current_, candidate_, increment_;
+    std::array<Vector, 2>        gradients_; ///< dV3D_k/dd at the iterate
+    std::array<double, 2>        volume_residual_{{0, 0}};
+    std::array<double, 2>        pressure_increment_{{0, 0}};
+    bool                         small_increment_ = false;
+  };
+
   std::pair<VolumeConstrainedMechanics::Vector, std::array<double, 2>>
   VolumeConstrainedMechanics::linearized_increment(
     const Vector                &u,
     const std::array<double, 2> &target_volumes,
     NewtonReport                &report)
   {
-    dealii::Timer assembly;
-    mechanics_.set_pressures(pressures_[0], pressures_[1]);
-    if (!mechanics_.assemble_system(u, true))
+    ConstrainedStepReport result;
+    NewtonStep            step(*this, 0, target_volumes, result, u);
+    if (!step.linearize(report))
       throw NewtonDivergence("coupling: J <= 0 at a Newton iterate of the "
                              "step from t = " +
                                std::to_string(mechanics_.time()) + " s",
                              report);
-    std::array<Vector, 2> gradients;
-    std::array<double, 2> volume_residual{{0, 0}};
-    for (unsigned k = 0; k < 2; ++k)
-      if (cavities_[k])
-        volume_residual[k] =
-          cavities_[k]->displaced_with_gradient(mechanics_.dof_handler(),
-                                                u,
-                                                gradients[k]) -
-          target_volumes[k];
-    report.assembly_time += assembly.wall_time();
-
-    // The three solves share the preconditioner of the first.
-    Vector rhs(mechanics_.residual()), v;
-    rhs *= -1;
-    unsigned              n_linear = mechanics_.solve_tangent(rhs, v, report);
-    std::array<Vector, 2> w;
-    for (unsigned k = 0; k < 2; ++k)
-      if (cavities_[k])
-        n_linear +=
-          mechanics_.solve_tangent(mechanics_.pressure_load(k), w[k], report);
-    report.linear_iterations.push_back(n_linear);
-
-    // The Schur complement: sum_k (g_j . w_k) dp_k = g_j . v + V_j - target_j.
-    std::array<double, 2> dp{{0, 0}};
-    const bool            lv = cavities_[0].has_value();
-    const bool            rv = cavities_[1].has_value();
-    if (lv && rv)
-      {
-        const double a00 = gradients[0] * w[0], a01 = gradients[0] * w[1];
-        const double a10 = gradients[1] * w[0], a11 = gradients[1] * w[1];
-        const double b0  = gradients[0] * v + volume_residual[0];
-        const double b1  = gradients[1] * v + volume_residual[1];
-        const double det = a00 * a11 - a01 * a10;
-        dp = {{(b0 * a11 - a01 * b1) / det, (a00 * b1 - a10 * b0) / det}};
-      }
-    else
-      for (unsigned k = 0; k < 2; ++k)
-        if (cavities_[k])
-          dp[k] =
-            (gradients[k] * v + volume_residual[k]) / (gradients[k] * w[k]);
-    for (unsigned k = 0; k < 2; ++k)
-      if (cavities_[k])
-        v.add(-dp[k], w[k]);
-    return {v, dp};
+    report.linear_iterations.push_back(step.solve_for_direction(report));
+    return {step.displacement_increment(), step.pressure_increment()};
   }
 
   ConstrainedStepReport
@@ -107,140 +283,24 @@ namespace solver::coupling
     const double                 time_step,
     const std::array<double, 2> &target_volumes)
   {
-    dealii::Timer         timer;
     ConstrainedStepReport result;
-    NewtonReport         &report = result.newton;
     mechanics_.begin_step(time_step);
-    pressures_ = mechanics_.pressures();
-
-    const dealii::IndexSet &owned =
-      mechanics_.dof_handler().locally_owned_dofs();
-    const MPI_Comm comm = mechanics_.dof_handler().get_communicator();
-    Vector         current(owned, comm), candidate(owned, comm);
-    Vector         ghosted(mechanics_.displacement()); // d^n, the first iterate
-    current = ghosted;
-
-    static const bool verbose = std::getenv("HEARTLOOP_NEWTON_LOG") != nullptr;
-    const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
-    const auto fail = [&](const std::string &why) {
-      report.wall_time = timer.wall_time();
-      mechanics_.set_pressures(result.pressures[0], result.pressures[1]);
-      std::ostringstream message;
-      message << "coupling: volume-constrained Newton " << why
-              << " at t = " << mechanics_.time() + time_step << " s after "
-              << report.iterations << " iterations (residual "
-              << (report.residual_norms.empty() ? 0
-                                                : report.residual_norms.back())
-              << " N, volume error "
-              << (result.volume_errors.empty() ? 0
-                                               : result.volume_errors.back())
-              << ")";
-      throw NewtonDivergence(message.str(), report);
-    };
+    pressures_       = mechanics_.pressures();
     result.pressures = pressures_; // restored on failure
-
-    // Also keeps the volumes in result.volumes: those of the last iterate.
-    const auto volume_error = [&](const Vector &u) {
-      double error = 0;
-      for (unsigned k = 0; k < 2; ++k)
-        if (cavities_[k])
-          {
-            result.volumes[k] =
-              cavities_[k]->displaced(mechanics_.dof_handler(), u);
-            error = std::max(error,
-                             std::abs(result.volumes[k] - target_volumes[k]) /
-                               std::abs(target_volumes[k]));
-          }
-      return error;
-    };
-
-    double r0 = -1;
-    while (report.iterations < parameters_.max_iterations)
-      {
-        std::pair<Vector, std::array<double, 2>> step;
-        try
-          {
-            step = linearized_increment(ghosted, target_volumes, report);
-          }
-        catch (const dealii::SolverControl::NoConvergence &)
-          {
-            fail("stopped: GMRES did not converge");
-          }
-        catch (const NewtonDivergence &)
-          {
-            fail("met J <= 0");
-          }
-        if (r0 < 0)
-          {
-            r0 = mechanics_.residual().l2_norm();
-            report.residual_norms.push_back(r0);
-            result.volume_errors.push_back(volume_error(ghosted));
-          }
-        ++report.iterations;
-
-        // Halve the step only to keep J > 0 (the paper's plain Newton).
-        double alpha      = 1;
-        bool   admissible = false;
-        for (unsigned halving = 0; halving < 8; ++halving, alpha *= 0.5)
-          {
-            candidate = current;
-            candidate.add(alpha, step.first);
-            mechanics_.set_pressures(pressures_[0] + alpha * step.second[0],
-                                     pressures_[1] + alpha * step.second[1]);
-            ghosted = candidate;
-            dealii::Timer assembly;
-            admissible = mechanics_.assemble_system(ghosted, false);
-            report.assembly_time += assembly.wall_time();
-            if (admissible)
-              break;
-          }
-        if (!admissible)
-          fail("found no step with J > 0");
-        report.step_lengths.push_back(alpha);
-        bool small_increment =
-          alpha * step.first.l2_norm() <=
-          parameters_.increment_tolerance * candidate.l2_norm();
-        for (unsigned k = 0; k < 2; ++k)
-          {
-            const double dp = alpha * step.second[k];
-            pressures_[k] += dp;
-            small_increment =
-              small_increment &&
-              std::abs(dp) <= parameters_.increment_tolerance *
-                                std::max(std::abs(pressures_[k]), mmHg);
-          }
-        current        = candidate;
-        const double r = mechanics_.residual().l2_norm();
-        report.residual_norms.push_back(r);
-        result.volume_errors.push_back(volume_error(ghosted));
-        if (verbose && root)
-          std::fprintf(stderr,
-                       "  coupled newton %u: |r_d| %.3e, volume error %.2e, "
-                       "p %.4g %.4g mmHg, step %.3g, %u GMRES\n",
-                       report.iterations,
-                       r,
-                       result.volume_errors.back(),
-                       pressures_[0] / mmHg,
-                       pressures_[1] / mmHg,
-                       alpha,
-                       report.linear_iterations.back());
-        const mechanics::NewtonParameters &newton =
-          mechanics_.parameters().newton;
-        if ((small_increment || r <= newton.absolute_tolerance ||
-             r <= newton.residual_tolerance * r0) &&
-            result.volume_errors.back() <= parameters_.volume_tolerance)
-          {
-            report.converged = true;
-            break;
-          }
-      }
-    if (!report.converged)
-      fail("did not converge");
-    mechanics_.accept_step(ghosted);
+    // From d^n, the first iterate.
+    NewtonStep step(
+      *this, time_step, target_volumes, result, mechanics_.displacement());
+    result.newton =
+      numerics::solve_newton(step,
+                             {parameters_.max_iterations, /*max_halvings=*/8});
+    mechanics_.accept_step(step.iterate());
     mechanics_.set_pressures(pressures_[0], pressures_[1]);
     result.pressures = pressures_;
-    report.wall_time = timer.wall_time();
-    if (verbose && root)
+
+    static const bool verbose  = std::getenv("HEARTLOOP_NEWTON_LOG") != nullptr;
+    const NewtonReport &report = result.newton;
+    if (verbose && dealii::Utilities::MPI::this_mpi_process(
+                     mechanics_.dof_handler().get_communicator()) == 0)
       std::fprintf(stderr,
                    "  coupled step: %.2f s (assembly %.2f, preconditioner "
                    "%.2f, linear solves %.2f)\n",

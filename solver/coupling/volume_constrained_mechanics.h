@@ -89,6 +89,8 @@ namespace solver::coupling
                          mechanics::NewtonReport     &report);
 
   private:
+    class NewtonStep;
+
     mechanics::MechanicsSolver                          &mechanics_;
     std::array<std::optional<geometry::CavityVolume>, 2> cavities_;
     SaddlePointParameters                                parameters_;

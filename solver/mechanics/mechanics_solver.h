@@ -28,6 +28,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,6 +61,16 @@ namespace solver::mechanics
     /// base 4; nothing clamped.
     static MechanicsBoundaries
     biventricle();
+
+    /// The ventricle (0 LV, 1 RV) whose endocardium @p id is, or -1.
+    int
+    endocardium_of(dealii::types::boundary_id id) const;
+
+    bool
+    is_epicardium(dealii::types::boundary_id id) const;
+
+    bool
+    is_base(dealii::types::boundary_id id) const;
   };
 
   using numerics::NewtonDivergence;
@@ -343,18 +354,87 @@ namespace solver::mechanics
     }
 
   private:
+    using CellIterator =
+      dealii::TriaActiveIterator<dealii::DoFCellAccessor<3, 3, false>>;
+
+    /// What an assembly computes.
+    struct AssemblyFlags
+    {
+      bool tangent = false; ///< the tangent and its low-rank part too
+      bool dynamic = false; ///< with the inertia and dashpot terms
+    };
     struct BaseIntegrals;
+    struct AssemblyData;
+    struct CellScratch;
+    struct CellContribution;
+    struct FaceKinematics;
+    struct LowRankFactors;
+    class NewtonStep;
 
     void
     setup_system();
 
-    /// Residual (and, with @p assemble_matrix, the tangent and its low-rank
+    /// @name Assembly (mechanics_assembly.cc)
+    /// @{
+
+    /// Residual (and, with flags.tangent, the tangent and its low-rank
     /// part) at @p u. Returns false when J <= 0 at a quadrature point.
     bool
-    assemble(const Vector &u, bool assemble_matrix, bool dynamic);
+    assemble(const Vector &u, AssemblyFlags flags);
+
+    /// The stress term S(d, T_a) and the inertia of eq. (8) on @p cell.
+    /// False when J <= 0 at one of its quadrature points.
+    bool
+    assemble_volume_terms(const CellIterator &cell,
+                          const AssemblyData &data,
+                          CellScratch        &scratch,
+                          CellContribution   &contribution) const;
+
+    /// Springs and dashpots on an epicardial face (eq. (Mec2)).
+    void
+    assemble_epicardial_robin(const AssemblyData &data,
+                              CellScratch        &scratch,
+                              CellContribution   &contribution) const;
+
+    /// c = J F^{-T} N at face point @p q (and its derivative into the
+    /// scratch); none when J <= 0.
+    std::optional<FaceKinematics>
+    face_kinematics(unsigned     q,
+                    bool         with_derivative,
+                    CellScratch &scratch) const;
+
+    /// The follower pressure p_k on endocardium @p k (eqs. (Mec3), (Mec4)).
+    void
+    assemble_follower_pressure(unsigned              k,
+                               unsigned              q,
+                               const FaceKinematics &face,
+                               const AssemblyData   &data,
+                               CellScratch          &scratch,
+                               CellContribution     &contribution) const;
+
+    /// The energy-consistent base traction (eq. (Mec5), Appendix B) at a
+    /// base point with weight @p xi_hat.
+    void
+    assemble_base_traction(unsigned              q,
+                           double                xi_hat,
+                           const FaceKinematics &face,
+                           const AssemblyData   &data,
+                           CellScratch          &scratch,
+                           CellContribution     &contribution) const;
+
+    void
+    copy_local_to_global(const CellContribution &contribution,
+                         AssemblyFlags           flags,
+                         LowRankFactors         &factors);
+
+    /// The rank-8 part of the tangent from the assembled factors.
+    void
+    set_low_rank_base_correction(const AssemblyData &data,
+                                 LowRankFactors     &factors);
 
     BaseIntegrals
     base_integrals(const Vector &u) const;
+    /// @}
 
     NewtonReport
     newton(bool dynamic);
