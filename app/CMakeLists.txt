@@ -35,6 +35,11 @@ target_link_libraries(heartloop_app_outputs heartloop_app_scene heartloop_wall_a
 add_library(heartloop_app_run STATIC
   run/coupled_checkpoint.cc
   run/coupled_run.cc
+  run/trace_sink.cc
+  run/vtu_series_sink.cc
+  run/saved_state_sink.cc
+  run/frame_sink.cc
+  run/checkpoint_sink.cc
   run/limit_cycle_report.cc
   run/signal_flag.cc)
 heartloop_setup_dealii_target(heartloop_app_run)

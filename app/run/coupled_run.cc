@@ -1,36 +1,27 @@
-// The 3D-0D run: set-up, end-diastolic inflation, SIS loop, outputs.
+// The 3D-0D run: set-up, end-diastolic inflation, SIS loop, records.
 #include "app/run/coupled_run.h"
 
 #include "app/exit_codes.h"
 #include "app/outputs/circulation_outputs.h"
-#include "app/outputs/circulation_plots.h"
-#include "app/outputs/field_frames.h"
-#include "app/outputs/saved_state.h"
 #include "app/outputs/wall_outputs.h"
-#include "app/run/coupled_checkpoint.h"
+#include "app/run/checkpoint_sink.h"
+#include "app/run/frame_sink.h"
 #include "app/run/limit_cycle_report.h"
+#include "app/run/saved_state_sink.h"
 #include "app/run/signal_flag.h"
+#include "app/run/trace_sink.h"
+#include "app/run/vtu_series_sink.h"
 #include "app/scene/scene_loading.h"
-#include "render/backends/figure_renderer.h"
-#include "render/backends/png_file.h"
-#include "solver/circulation/state_file.h"
 #include "solver/core/input_error.h"
 #include "solver/core/progress_reporter.h"
 #include "solver/core/units.h"
-#include "solver/coupling/coupled_model.h"
 #include "solver/io/atomic_file.h"
 
-#include <deal.II/base/data_out_base.h>
 #include <deal.II/base/mpi.h>
 
-#include <nlohmann/json.hpp>
-
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <memory>
-#include <optional>
 #include <sstream>
 
 namespace app
@@ -39,9 +30,6 @@ namespace app
   {
     namespace fs = std::filesystem;
     using solver::circulation::CirculationState;
-    using solver::circulation::CirculationTrace;
-    using solver::coupling::CoupledModel;
-    using solver::coupling::Electromechanics;
     using solver::mechanics::NewtonDivergence;
 
     /// Omega_0's record in coupled_report.json.
@@ -64,95 +52,123 @@ namespace app
         solver::core::millilitre_per_cubic_metre * recovery.reference_lv_volume;
       return json;
     }
+
+    /// The steps of length @p interval [s] at time step @p dt (at least 1).
+    unsigned
+    steps_in(const double interval, const double dt)
+    {
+      return std::max(1u, static_cast<unsigned>(std::lround(interval / dt)));
+    }
   } // namespace
 
-  int
-  run_coupled(solver::core::Scene       &scene,
-              const HeartloopParameters &parameters,
-              const CirculationState    &initial_state,
-              const std::string         &scene_file,
-              const fs::path            &out,
-              const bool                 resume)
+  CoupledRun::CoupledRun(solver::core::Scene       &scene,
+                         const HeartloopParameters &parameters,
+                         const CirculationState    &initial_state,
+                         std::string                scene_file,
+                         fs::path                   out,
+                         const bool                 resume)
+      : scene_(scene)
+      , parameters_(parameters)
+      , initial_state_(initial_state)
+      , scene_file_(std::move(scene_file))
+      , out_(std::move(out))
+      , resume_(resume)
+      , comm_(MPI_COMM_WORLD)
+      , is_root_(dealii::Utilities::MPI::this_mpi_process(comm_) == 0)
+      , checkpoints_(out_, comm_)
   {
-    const MPI_Comm comm = MPI_COMM_WORLD;
-    const bool is_root  = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
-    const auto start    = std::chrono::steady_clock::now();
-    const auto say      = [&](const std::string &what) {
-      if (is_root)
-        std::cerr << "heartloop: " << what << '\n';
-    };
-    const solver::coupling::CouplingParameters &coupling = parameters.coupling;
+    std::ostringstream resolved;
+    scene_.print(resolved);
+    resolved_scene_ = resolved.str();
+  }
 
+  CoupledRun::~CoupledRun() = default;
+
+  void
+  CoupledRun::say(const std::string &what) const
+  {
+    if (is_root_)
+      std::cerr << "heartloop: " << what << '\n';
+  }
+
+  int
+  CoupledRun::bad_input(const solver::core::InputError &error) const
+  {
+    say("error: " + std::string(scene_.locate(error).what()));
+    return app::bad_input;
+  }
+
+  int
+  CoupledRun::run()
+  {
+    if (const int code = set_up(); code != success)
+      return code;
+    loop();
+    write_records();
+    return finish();
+  }
+
+  int
+  CoupledRun::set_up()
+  {
     // 1. Meshes, the force model's weights: bad input before output.
-    std::optional<CoupledModel> coupled;
     try
       {
-        coupled.emplace(parameters, comm);
+        coupled_.emplace(parameters_, comm_);
       }
     catch (const solver::core::InputError &error)
       {
-        say("error: " + std::string(scene.locate(error).what()));
-        return bad_input;
+        return bad_input(error);
       }
-    if (parameters.electrophysiology.ionic_model ==
+    if (parameters_.electrophysiology.ionic_model ==
           solver::ep::MonodomainParameters::IonicModel::ttp06 &&
-        parameters.ep_run.prepacing_beats > 0)
-      coupled->set_cell_state(prepaced_cell(parameters, comm));
-    const auto &mechanics_mesh = coupled->mechanics_mesh();
+        parameters_.ep_run.prepacing_beats > 0)
+      coupled_->set_cell_state(prepaced_cell(parameters_, comm_));
+    const auto &mechanics_mesh = coupled_->mechanics_mesh();
 
     // 1b. Resuming: the records of the latest checkpoint, checked against
     // the scene before anything is computed.
-    std::string resolved_scene;
-    {
-      std::ostringstream resolved;
-      scene.print(resolved);
-      resolved_scene = resolved.str();
-    }
-    const CoupledCheckpoints        checkpoints(out, comm);
-    std::optional<fs::path>         checkpoint;
-    std::optional<CoupledRunRecord> record;
-    if (resume)
+    if (resume_)
       try
         {
-          checkpoint = checkpoints.latest();
-          record     = checkpoints.read_record(*checkpoint, resolved_scene);
-          if (record->coarse_vertices.size() != mechanics_mesh.n_vertices())
+          checkpoint_ = checkpoints_.latest();
+          record_     = checkpoints_.read_record(*checkpoint_, resolved_scene_);
+          if (record_->coarse_vertices.size() != mechanics_mesh.n_vertices())
             throw solver::core::InputError(
               "--resume",
-              checkpoint->string() + " holds " +
-                std::to_string(record->coarse_vertices.size()) +
+              checkpoint_->string() + " holds " +
+                std::to_string(record_->coarse_vertices.size()) +
                 " mesh vertices, the scene's mesh has " +
                 std::to_string(mechanics_mesh.n_vertices()));
-          say("resuming from " + checkpoint->string() +
-              " at t = " + std::to_string(record->trace.time.back()) + " s");
+          say("resuming from " + checkpoint_->string() +
+              " at t = " + std::to_string(record_->trace.time.back()) + " s");
         }
       catch (const solver::core::InputError &error)
         {
-          say("error: " + std::string(scene.locate(error).what()));
-          return bad_input;
+          return bad_input(error);
         }
 
     // 2. The stress-free reference configuration (paper Sec. 2.3); the EP
     // mesh, nested in it, is refined from Omega_0. A resumed run takes it
     // from the checkpoint.
-    nlohmann::ordered_json report;
-    const auto            &reference = coupling.reference_configuration;
-    if (record)
+    nlohmann::ordered_json &report = progress_.report;
+    const auto &reference = parameters_.coupling.reference_configuration;
+    if (record_)
       {
-        report = record->report;
+        report = record_->report;
         if (reference.recover)
-          coupled->move_to_reference(record->coarse_vertices);
+          coupled_->move_to_reference(record_->coarse_vertices);
       }
     else if (reference.recover)
       {
         say("recovering the stress-free reference configuration (p~ = " +
             std::to_string(reference.lv_pressure) + " / " +
             std::to_string(reference.rv_pressure) + " Pa, T~_a P_0 = " +
-            std::to_string(coupled->residual_tension().first) + " Pa) ...");
+            std::to_string(coupled_->residual_tension().first) + " Pa) ...");
         try
           {
             report["reference_configuration"] =
-              reference_json(coupled->recover_reference_configuration());
+              reference_json(coupled_->recover_reference_configuration());
             const auto        &json = report["reference_configuration"];
             std::ostringstream line;
             line << "Omega_0 in " << json["mismatch_mm"].size()
@@ -168,376 +184,327 @@ namespace app
             return run_failure;
           }
       }
-    coupled->refine_and_generate_fibers();
-    const solver::fibers::FiberField &fibers = coupled->fibers();
+    coupled_->refine_and_generate_fibers();
 
-    // 3. The model at the circulation's state, inflated to its V_LV, V_RV
-    // (Sec. 2.3); again for the restart of the limit-cycle procedure.
-    Electromechanics *model = nullptr;
-    // The inflation's (V [mL], p [mmHg]) per step: a simulated EDPVR.
-    std::array<std::vector<solver::circulation::PressureVolumeSample>, 2> edpvr;
-    const auto start_model = [&](const CirculationState &state) -> int {
+    // 3. The model at the circulation's state, inflated to its volumes; a
+    // resumed run takes the checkpoint's state instead (the inflation and
+    // the limit-cycle procedure were done before it was written).
+    if (record_)
       try
         {
-          model = &coupled->start(state);
+          model_ = &coupled_->start(initial_state_);
+          checkpoints_.read_model(*checkpoint_, *model_);
+          return success;
         }
       catch (const solver::core::InputError &error)
         {
-          say("error: " + std::string(scene.locate(error).what()));
-          return bad_input;
+          return bad_input(error);
         }
-      const std::array<double, 2> unloaded = model->volumes_mL();
-      try
-        {
-          const solver::coupling::Inflation inflation  = coupled->inflate();
-          unsigned                          iterations = 0;
-          for (const auto &step : inflation.steps)
-            iterations += step.newton.iterations;
-          for (unsigned k = 0; k < 2; ++k)
-            edpvr[k].insert(edpvr[k].end(),
-                            inflation.edpvr[k].begin(),
-                            inflation.edpvr[k].end());
-          report["inflation"] = {
-            {"steps", inflation.steps.size()},
-            {"newton_iterations", iterations},
-            {"lv_pressure_mmHg", model->pressures_mmHg()[0]},
-            {"rv_pressure_mmHg", model->pressures_mmHg()[1]}};
-        }
-      catch (const NewtonDivergence &failure)
-        {
-          std::ostringstream message;
-          message << "the end-diastolic inflation does not reach V_LV = "
-                  << state[CirculationState::V_LV]
-                  << " mL, V_RV = " << state[CirculationState::V_RV]
-                  << " mL from the unloaded geometry (LV " << unloaded[0]
-                  << " mL, RV " << unloaded[1] << " mL): " << failure.what()
-                  << "; choose volumes this geometry can hold";
-          // Located at the scene line that set V_LV (or --set).
-          say("error: " +
-              std::string(scene
-                            .locate(solver::core::InputError(
-                              "circulation/initial state/V_LV", message.str()))
-                            .what()));
-          return bad_input;
-        }
-      return success;
-    };
-    if (record)
-      {
-        // Resumed: the state of the checkpoint replaces the inflation and
-        // the limit-cycle procedure (both done before it was written).
-        try
-          {
-            model = &coupled->start(initial_state);
-            checkpoints.read_model(*checkpoint, *model);
-          }
-        catch (const solver::core::InputError &error)
-          {
-            say("error: " + std::string(scene.locate(error).what()));
-            return bad_input;
-          }
-      }
-    else if (const int code = start_model(initial_state); code != success)
+    if (const int code = start_model(initial_state_); code != success)
       return code;
 
-    // 3b. The limit cycle by the 3D-0D-3D procedure (Sec. 3.3).
-    if (coupling.limit_cycle.emulator && !record)
+    // 3b. The limit cycle by the 3D-0D-3D procedure (Sec. 3.3), then the
+    // model again from the emulator's state.
+    if (!parameters_.coupling.limit_cycle.emulator)
+      return success;
+    const solver::coupling::LimitCycleApproach approach =
+      approach_limit_cycle(*model_, parameters_, edpvr_, is_root_);
+    report["limit_cycle"] = limit_cycle_report(approach);
+    if (!approach.failure.empty())
       {
-        const solver::coupling::LimitCycleApproach approach =
-          approach_limit_cycle(*model, parameters, edpvr, is_root);
-        report["limit_cycle"] = limit_cycle_report(approach);
-        if (!approach.failure.empty())
+        // What exists: the procedure's report.
+        if (is_root_)
           {
-            // What exists: the procedure's report.
-            if (is_root)
-              {
-                fs::create_directories(out);
-                report["failure"] = approach.failure;
-                solver::io::AtomicFile::write(out / "coupled_report.json",
-                                              report.dump(2) + "\n");
-              }
-            say("run failed: " + approach.failure +
-                "; coupled_report.json in " + out.string());
-            return run_failure;
+            fs::create_directories(out_);
+            report["failure"] = approach.failure;
+            solver::io::AtomicFile::write(out_ / "coupled_report.json",
+                                          report.dump(2) + "\n");
           }
-        const CirculationState restart = approach.restart;
-        say("restarting the 3D-0D model from the emulator's limit cycle");
-        if (const int code = start_model(restart); code != success)
-          return code;
+        say("run failed: " + approach.failure + "; coupled_report.json in " +
+            out_.string());
+        return run_failure;
       }
+    say("restarting the 3D-0D model from the emulator's limit cycle");
+    return start_model(approach.restart);
+  }
 
-    // 4. Output folder.
-    if (is_root)
+  int
+  CoupledRun::start_model(const CirculationState &state)
+  {
+    try
       {
-        fs::create_directories(out / "vtu");
+        model_ = &coupled_->start(state);
+      }
+    catch (const solver::core::InputError &error)
+      {
+        return bad_input(error);
+      }
+    const std::array<double, 2> unloaded = model_->volumes_mL();
+    try
+      {
+        const solver::coupling::Inflation inflation  = coupled_->inflate();
+        unsigned                          iterations = 0;
+        for (const auto &step : inflation.steps)
+          iterations += step.newton.iterations;
+        for (unsigned k = 0; k < 2; ++k)
+          edpvr_[k].insert(edpvr_[k].end(),
+                           inflation.edpvr[k].begin(),
+                           inflation.edpvr[k].end());
+        progress_.report["inflation"] = {
+          {"steps", inflation.steps.size()},
+          {"newton_iterations", iterations},
+          {"lv_pressure_mmHg", model_->pressures_mmHg()[0]},
+          {"rv_pressure_mmHg", model_->pressures_mmHg()[1]}};
+      }
+    catch (const NewtonDivergence &failure)
+      {
+        std::ostringstream message;
+        message << "the end-diastolic inflation does not reach V_LV = "
+                << state[CirculationState::V_LV]
+                << " mL, V_RV = " << state[CirculationState::V_RV]
+                << " mL from the unloaded geometry (LV " << unloaded[0]
+                << " mL, RV " << unloaded[1] << " mL): " << failure.what()
+                << "; choose volumes this geometry can hold";
+        // Located at the scene line that set V_LV (or --set).
+        return bad_input(
+          solver::core::InputError("circulation/initial state/V_LV",
+                                   message.str()));
+      }
+    return success;
+  }
+
+  void
+  CoupledRun::loop()
+  {
+    const solver::coupling::CouplingParameters &coupling = parameters_.coupling;
+    if (is_root_)
+      {
+        fs::create_directories(out_ / "vtu");
         if (coupling.frames)
-          fs::create_directories(out / "images");
-        solver::io::AtomicFile::write(out / "scene.resolved.prm",
-                                      resolved_scene);
+          fs::create_directories(out_ / "images");
+        solver::io::AtomicFile::write(out_ / "scene.resolved.prm",
+                                      resolved_scene_);
       }
 
-    // 5. The SIS loop; the trace holds the 0D state with the multipliers,
-    // the wall trace LFS/WT/stress samples at the same times.
-    CirculationTrace                   trace;
-    WallTrace                          wall;
-    const solver::analysis::WallMotion wall_motion(model->mechanics());
-    double                             output_wall_s = 0;
-    const auto                         sample        = [&]() {
-      const auto started = std::chrono::steady_clock::now();
-      wall.push_back(wall_motion.measure());
-      trace.time.push_back(model->time());
-      trace.states.push_back(model->circulation_state());
-      trace.pressures.push_back(model->chamber_pressures());
-      trace.flows.push_back(
-        model->circulation().valve_flows(trace.pressures.back(),
-                                         trace.states.back()));
-      trace.blood_volume.push_back(model->total_blood_volume());
-      output_wall_s += std::chrono::duration<double>(
-                         std::chrono::steady_clock::now() - started)
-                         .count();
-    };
-    const double dt = model->time_step();
+    // The sinks, in the order they are fed.
+    const solver::fibers::FiberField &fibers = coupled_->fibers();
+    auto traces = std::make_unique<TraceSink>(*model_, out_);
+    auto series = std::make_unique<VtuSeriesSink>(out_, fibers);
+    auto states = std::make_unique<SavedStateSink>(out_,
+                                                   coupled_->mechanics_mesh(),
+                                                   coupled_->ep_mesh(),
+                                                   fibers);
+    traces_     = traces.get();
+    series_     = series.get();
+    std::unique_ptr<FrameSink> frames;
+    if (coupling.frames)
+      frames = std::make_unique<FrameSink>(out_ / "images",
+                                           parameters_,
+                                           *states,
+                                           *traces);
+    const double   dt = model_->time_step();
+    const unsigned checkpoint_every =
+      coupling.checkpoint_interval > 0
+        ? steps_in(coupling.checkpoint_interval, dt)
+        : 0;
+    auto checkpoints = std::make_unique<CheckpointSink>(
+      checkpoints_,
+      resolved_scene_,
+      checkpoint_every,
+      coupling.checkpoints_kept,
+      coupled_->mechanics_mesh(),
+      std::vector<const RunSink *>{traces.get(), series.get()});
+    sinks_.push_back(std::move(traces));
+    sinks_.push_back(std::move(series));
+    sinks_.push_back(std::move(states));
+    if (frames)
+      sinks_.push_back(std::move(frames));
+    sinks_.push_back(std::move(checkpoints));
+
+    RunMoment    now{*model_, progress_};
     const double duration =
       coupling.duration > 0
         ? coupling.duration
-        : parameters.time.n_beats * parameters.time.heartbeat_period;
+        : parameters_.time.n_beats * parameters_.time.heartbeat_period;
     const unsigned n_steps = static_cast<unsigned>(std::lround(duration / dt));
-    const unsigned every   = std::max(
-      1u, static_cast<unsigned>(std::lround(coupling.output_interval / dt)));
-    std::unique_ptr<render::SurfaceRenderer> renderer;
-    std::unique_ptr<render::FigureRenderer>  plotter;
-    if (is_root && coupling.frames)
-      {
-        renderer =
-          std::make_unique<render::SurfaceRenderer>(parameters.plots.font_size);
-        plotter =
-          std::make_unique<render::FigureRenderer>(parameters.plots.font_size);
-      }
-    solver::core::TimeParameters coupled_time = parameters.time;
-    coupled_time.time_step                    = dt;
-    // The PV loops so far with a marker at the current state.
-    const auto write_pv_frame = [&](const std::string &tag,
-                                    const std::string &when) {
-      render::write_png(
-        out / "images" / ("pv_loop_" + tag + ".png"),
-        plotter->render(pv_loop_frame_figure(
-          trace, trace.size() - 1, coupled_time, parameters.plots, when)));
-    };
-    std::vector<std::pair<double, std::string>> series;
-    unsigned                                    frame  = 0;
-    const auto                                  output = [&]() {
-      const auto started = std::chrono::steady_clock::now();
-      char       name[48];
-      std::snprintf(name, sizeof name, "vtu/mechanics_%04u.vtu", frame);
-      model->mechanics().write_vtu((out / name).string(), &fibers);
-      series.emplace_back(model->time(), name);
-      std::snprintf(name, sizeof name, "vtu/ep_%04u.vtu", frame);
-      model->electrophysiology().write_vtu((out / name).string());
-      // The saved state's surfaces (what heartloop render and replay draw),
-      // and the frames drawn from exactly those numbers.
-      const auto mechanics_surface =
-        gather_mechanics_surface(mechanics_mesh, model->mechanics(), &fibers);
-      const auto ep_surface =
-        gather_ep_surface(coupled->ep_mesh(), model->electrophysiology());
-      if (is_root)
-        {
-          const SavedState state{frame,
-                                 model->time(),
-                                 solver::core::second_per_millisecond *
-                                   model->electrophysiology().time(),
-                                 mechanics_surface,
-                                 ep_surface};
-          state.write(out);
-          if (coupling.frames)
-            {
-              state.write_frames(run_style(parameters),
-                                 *renderer,
-                                 out / "images");
-              write_pv_frame(state.tag(), state.when());
-            }
-        }
-      ++frame;
-      output_wall_s += std::chrono::duration<double>(
-                         std::chrono::steady_clock::now() - started)
-                         .count();
-    };
-    nlohmann::ordered_json         steps = nlohmann::ordered_json::array();
-    std::string                    failure;
+    const unsigned every   = steps_in(coupling.output_interval, dt);
     solver::core::ProgressReporter progress(duration,
-                                            parameters.time.heartbeat_period);
-    // Checkpoints every coupling/checkpoint interval, at the end and on
-    // SIGINT/SIGTERM (the step in progress is finished first).
-    const unsigned checkpoint_every =
-      coupling.checkpoint_interval > 0
-        ? std::max(1u,
-                   static_cast<unsigned>(
-                     std::lround(coupling.checkpoint_interval / dt)))
-        : 0;
-    double     previous_wall_s  = 0;
-    unsigned   first_step       = 1;
-    const auto write_checkpoint = [&](const unsigned n) {
-      const auto       started = std::chrono::steady_clock::now();
-      CoupledRunRecord now;
-      now.step   = n;
-      now.frame  = frame;
-      now.wall_s = previous_wall_s + std::chrono::duration<double>(
-                                       std::chrono::steady_clock::now() - start)
-                                       .count();
-      now.output_wall_s = output_wall_s;
-      if (is_root) // only rank 0 writes the records
-        {
-          now.trace           = trace;
-          now.wall            = wall;
-          now.series          = series;
-          now.steps           = steps;
-          now.report          = report;
-          now.coarse_vertices = mechanics_mesh.get_vertices();
-        }
-      checkpoints.write(*model, now, resolved_scene, coupling.checkpoints_kept);
-      output_wall_s += std::chrono::duration<double>(
-                         std::chrono::steady_clock::now() - started)
-                         .count();
-    };
-    if (record)
+                                            parameters_.time.heartbeat_period);
+    if (record_)
       {
-        trace           = record->trace;
-        wall            = record->wall;
-        series          = record->series;
-        steps           = record->steps;
-        frame           = record->frame;
-        previous_wall_s = record->wall_s;
-        output_wall_s   = record->output_wall_s;
-        first_step      = record->step + 1;
-        progress.set_start_time(model->time());
+        for (const auto &sink : sinks_)
+          sink->restore(*record_);
+        progress_.steps           = record_->steps;
+        progress_.frame           = record_->frame;
+        progress_.previous_wall_s = record_->wall_s;
+        progress_.output_wall_s   = record_->output_wall_s;
+        progress_.step            = record_->step;
+        progress.set_start_time(model_->time());
       }
     else
       {
-        sample();
-        output();
+        feed(&RunSink::sample, now);
+        output_frame(now);
       }
+
+    // The step in progress is finished before a signal stops the run.
     const SignalFlag signals;
-    bool             stopped = false;
-    for (unsigned n = first_step; n <= n_steps; ++n)
+    for (unsigned n = progress_.step + 1; n <= n_steps; ++n)
       {
         try
           {
-            const auto step = model->step();
-            steps.push_back({{"t_s", model->time()},
-                             {"newton", step.newton.iterations},
-                             {"gmres", step.newton.linear_iterations}});
+            const auto step = model_->step();
+            progress_.steps.push_back(
+              {{"t_s", model_->time()},
+               {"newton", step.newton.iterations},
+               {"gmres", step.newton.linear_iterations}});
           }
         catch (const std::exception &error)
           {
-            failure = error.what();
+            failure_ = error.what();
             break;
           }
-        sample();
+        progress_.step = n;
+        feed(&RunSink::sample, now);
         if (n % every == 0 || n == n_steps)
-          output();
-        if (is_root)
-          progress.update(model->time());
-        stopped = signals.raised(comm);
-        if (stopped || n == n_steps ||
-            (checkpoint_every > 0 && n % checkpoint_every == 0))
-          write_checkpoint(n);
-        if (stopped)
+          output_frame(now);
+        if (is_root_)
+          progress.update(model_->time());
+        stopped_ = signals.raised(comm_);
+        now.last = stopped_ || n == n_steps;
+        feed(&RunSink::step_done, now);
+        if (stopped_)
           break;
       }
-    if (is_root && failure.empty() && !stopped)
+    if (is_root_ && failure_.empty() && !stopped_)
       progress.finish();
-    else if (is_root)
+    else if (is_root_)
       progress.interrupt();
-    if (!failure.empty())
-      output(); // the last accepted mechanics state, the EP state reached
+    if (!failure_.empty())
+      output_frame(now); // the last accepted mechanics state, the EP state
+    feed(&RunSink::finish, now);
+  }
 
-    // 6. Records (also after a failure: what exists).
+  void
+  CoupledRun::feed(void (RunSink::*hook)(RunMoment &), RunMoment &now)
+  {
+    const auto started = std::chrono::steady_clock::now();
+    for (const auto &sink : sinks_)
+      ((*sink).*hook)(now);
+    progress_.output_wall_s +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
+        .count();
+  }
+
+  void
+  CoupledRun::output_frame(RunMoment &now)
+  {
+    feed(&RunSink::frame, now);
+    ++progress_.frame;
+  }
+
+  void
+  CoupledRun::write_records()
+  {
     const std::pair<double, double> activation =
-      total_activation_time(model->electrophysiology());
-    if (is_root)
+      total_activation_time(model_->electrophysiology());
+    if (!is_root_)
+      return;
+    const auto                                 &trace    = traces_->trace();
+    const auto                                 &series   = series_->series();
+    const solver::coupling::CouplingParameters &coupling = parameters_.coupling;
+    solver::core::TimeParameters                time     = parameters_.time;
+    time.time_step                                       = model_->time_step();
+
+    nlohmann::ordered_json biomarkers =
+      biomarkers_json(trace, time, scene_file_);
+    biomarkers["tissue"] = wall_biomarkers_json(trace,
+                                                traces_->wall(),
+                                                time.n_steps_per_beat(),
+                                                activation);
+    solver::io::AtomicFile::write(out_ / "biomarkers.json",
+                                  biomarkers.dump(2) + "\n");
+    // The output frame closest to end systole, for report.md.
+    std::string end_systole_frame;
+    if (coupling.frames && !series.empty())
       {
-        std::ostringstream pvd;
-        dealii::DataOutBase::write_pvd_record(pvd, series);
-        solver::io::AtomicFile::write(out / "electromechanics.pvd", pvd.str());
-        solver::io::AtomicFile traces(out / "traces.csv");
-        trace.write_csv(traces.stream(), 1);
-        traces.commit();
-        solver::circulation::write_state_file(out / "final_state.json",
-                                              trace.states.back(),
-                                              trace.time.back());
-        nlohmann::ordered_json biomarkers =
-          biomarkers_json(trace, coupled_time, scene_file);
-        biomarkers["tissue"] = wall_biomarkers_json(
-          trace, wall, coupled_time.n_steps_per_beat(), activation);
-        solver::io::AtomicFile::write(out / "biomarkers.json",
-                                      biomarkers.dump(2) + "\n");
-        write_wall_csv(trace, wall, out / "wall_traces.csv");
-        // The output frame closest to end systole, for report.md.
-        std::string end_systole_frame;
-        if (coupling.frames && !series.empty())
-          {
-            const double end_systole =
-              biomarkers["tissue"]["end_systole_s"].get<double>();
-            std::size_t closest = 0;
-            for (std::size_t k = 0; k < series.size(); ++k)
-              if (std::abs(series[k].first - end_systole) <
-                  std::abs(series[closest].first - end_systole))
-                closest = k;
-            char tag[16];
-            std::snprintf(tag, sizeof tag, "%04zu", closest);
-            end_systole_frame = tag;
-          }
-        write_report(biomarkers, out, end_systole_frame);
-        if (parameters.plots.enabled && trace.size() > 1)
-          {
-            HeartloopParameters plotted = parameters;
-            plotted.time                = coupled_time;
-            write_plots(trace, plotted, out / "plots");
-          }
-        const auto &split = model->time_split();
-        report["dofs"]    = {
-             {"mechanics", model->mechanics().dof_handler().n_dofs()},
-             {"ep", model->electrophysiology().dof_handler().n_dofs()}};
-        report["ranks"]       = dealii::Utilities::MPI::n_mpi_processes(comm);
-        report["time_step_s"] = dt;
-        report["substeps"]    = coupling.substeps;
-        report["wall_time_s"] = {{"total",
-                                  previous_wall_s +
-                                    std::chrono::duration<double>(
-                                      std::chrono::steady_clock::now() - start)
-                                      .count()},
-                                 {"electrophysiology", split.electrophysiology},
-                                 {"activation", split.activation},
-                                 {"mechanics", split.mechanics},
-                                 {"circulation", split.circulation},
-                                 {"output", output_wall_s}};
-        if (record)
-          report["resumed_from"] = checkpoint->string();
-        report["steps"]   = steps;
-        report["failure"] = failure;
-        solver::io::AtomicFile::write(out / "coupled_report.json",
-                                      report.dump(2) + "\n");
+        const double end_systole =
+          biomarkers["tissue"]["end_systole_s"].get<double>();
+        std::size_t closest = 0;
+        for (std::size_t k = 0; k < series.size(); ++k)
+          if (std::abs(series[k].first - end_systole) <
+              std::abs(series[closest].first - end_systole))
+            closest = k;
+        char tag[16];
+        std::snprintf(tag, sizeof tag, "%04zu", closest);
+        end_systole_frame = tag;
       }
+    write_report(biomarkers, out_, end_systole_frame);
+    if (parameters_.plots.enabled && trace.size() > 1)
+      {
+        HeartloopParameters plotted = parameters_;
+        plotted.time                = time;
+        write_plots(trace, plotted, out_ / "plots");
+      }
+
+    nlohmann::ordered_json &report = progress_.report;
+    const auto             &split  = model_->time_split();
+    report["dofs"] = {{"mechanics", model_->mechanics().dof_handler().n_dofs()},
+                      {"ep",
+                       model_->electrophysiology().dof_handler().n_dofs()}};
+    report["ranks"]       = dealii::Utilities::MPI::n_mpi_processes(comm_);
+    report["time_step_s"] = time.time_step;
+    report["substeps"]    = coupling.substeps;
+    report["wall_time_s"] = {{"total", progress_.wall_s()},
+                             {"electrophysiology", split.electrophysiology},
+                             {"activation", split.activation},
+                             {"mechanics", split.mechanics},
+                             {"circulation", split.circulation},
+                             {"output", progress_.output_wall_s}};
+    if (record_)
+      report["resumed_from"] = checkpoint_->string();
+    report["steps"]   = progress_.steps;
+    report["failure"] = failure_;
+    solver::io::AtomicFile::write(out_ / "coupled_report.json",
+                                  report.dump(2) + "\n");
+  }
+
+  int
+  CoupledRun::finish()
+  {
     // mpirun aborts the job when the first rank exits with a non-zero code:
     // no rank leaves before rank 0's records are complete.
-    MPI_Barrier(comm);
-    if (!failure.empty())
+    MPI_Barrier(comm_);
+    if (!failure_.empty())
       {
-        say("run failed: " + failure + "; outputs so far in " + out.string());
+        say("run failed: " + failure_ + "; outputs so far in " + out_.string());
         return run_failure;
       }
-    if (stopped)
+    if (stopped_)
       {
         char when[64];
-        std::snprintf(when, sizeof when, "%.4g", model->time());
+        std::snprintf(when, sizeof when, "%.4g", model_->time());
         say(std::string("interrupted (signal ") +
             std::to_string(SignalFlag::signal()) + ") at t = " + when +
-            " s; checkpoint and outputs so far in " + out.string() +
-            "; continue with: heartloop run " + scene_file + " --resume " +
-            out.string());
+            " s; checkpoint and outputs so far in " + out_.string() +
+            "; continue with: heartloop run " + scene_file_ + " --resume " +
+            out_.string());
         return interrupted;
       }
-    if (is_root)
-      std::cout << fs::absolute(out).lexically_normal().string() << '\n';
+    if (is_root_)
+      std::cout << fs::absolute(out_).lexically_normal().string() << '\n';
     return success;
+  }
+
+  int
+  run_coupled(solver::core::Scene       &scene,
+              const HeartloopParameters &parameters,
+              const CirculationState    &initial_state,
+              const std::string         &scene_file,
+              const fs::path            &out,
+              const bool                 resume)
+  {
+    return CoupledRun(scene, parameters, initial_state, scene_file, out, resume)
+      .run();
   }
 } // namespace app
