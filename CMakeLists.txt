@@ -213,6 +213,7 @@ heartloop_setup_plain_target(heartloop_render_core)
 
 # backends: OSMesa, Dear ImGui's OpenGL2 backend, PNG files.
 add_library(heartloop_render STATIC
+  render/backends/figure_painter.cc
   render/backends/figure_renderer.cc
   render/backends/imgui_overlay.cc
   render/backends/osmesa_context.cc

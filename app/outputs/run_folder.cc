@@ -97,4 +97,10 @@ namespace app
                                 parameters_.plots,
                                 state.when());
   }
+
+  render::Figure
+  RunFolder::pv_loop() const
+  {
+    return pv_loop_figure(*trace_, coupled_time_, parameters_.plots);
+  }
 } // namespace app

@@ -72,6 +72,10 @@ namespace app
     render::Figure
     pv_loop_frame(const SavedState &state) const;
 
+    /// The PV loops of the whole trace (plots/pv_loop.png).
+    render::Figure
+    pv_loop() const;
+
   private:
     std::filesystem::path                                folder_;
     HeartloopParameters                                  parameters_;

@@ -2,8 +2,7 @@
 #include "app/replay/replay_session.h"
 
 #include "app/outputs/surface_figures.h"
-#include "render/core/axis_ticks.h"
-#include "solver/circulation/circulation_state.h"
+#include "render/backends/figure_painter.h"
 #include "solver/core/units.h"
 
 #include <imgui.h>
@@ -17,7 +16,6 @@
 
 namespace app
 {
-  using solver::circulation::CirculationState;
   using solver::core::millisecond_per_second;
 
   namespace
@@ -35,13 +33,6 @@ namespace app
                    {"basal", {{180, 90}}},
                    {"apical", {{0, -90}}}};
       return presets;
-    }
-
-    /// ImGui's colours of the PV loops (the plots' palette).
-    ImU32
-    colour(const render::Color &c, const float alpha = 1.0f)
-    {
-      return ImGui::GetColorU32(ImVec4(c.r, c.g, c.b, alpha));
     }
   } // namespace
 
@@ -178,107 +169,33 @@ namespace app
                                const float       height,
                                const SavedState *shown)
   {
-    ImGui::Text("PV loops (LV orange, RV blue)");
+    ImGui::Text("PV loops");
     if (!run_.has_trace() || run_.trace().size() == 0)
       {
         ImGui::TextWrapped("traces.csv is written at the end of the run.");
         return;
       }
-    const auto  &trace  = run_.trace();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(width, height));
     note("pv_loop");
+    // The run's PV-loop frame of the shown state (the loops so far, the
+    // state marked), drawn as the run drew it; the whole trace when the
+    // trace has no sample at the state's time (e.g. another run's).
+    render::Figure figure = shown && run_.find_sample(shown->time)
+                              ? run_.pv_loop_frame(*shown)
+                              : run_.pv_loop();
+    figure.title.clear(); // the panel's heading; the timeline tells the time
     ImDrawList *draw = ImGui::GetWindowDrawList();
-
-    double v_low = 1e300, v_high = -1e300, p_low = 1e300, p_high = -1e300;
-    for (std::size_t k = 0; k < trace.size(); ++k)
-      for (const bool left : {true, false})
-        {
-          const double v = trace.states[k][left ? CirculationState::V_LV
-                                                : CirculationState::V_RV];
-          const double p =
-            left ? trace.pressures[k].p_LV : trace.pressures[k].p_RV;
-          v_low  = std::min(v_low, v);
-          v_high = std::max(v_high, v);
-          p_low  = std::min(p_low, p);
-          p_high = std::max(p_high, p);
-        }
-    const render::AxisTicks v_ticks = render::nice_ticks(v_low, v_high, 4);
-    const render::AxisTicks p_ticks = render::nice_ticks(p_low, p_high, 4);
-    const float             text    = ImGui::GetTextLineHeight();
-    const ImVec2            low(origin.x + 3.2f * text, origin.y + 0.5f * text);
-    const ImVec2            high(origin.x + width - 0.5f * text,
-                      origin.y + height - 2.4f * text);
-    const auto              at = [&](const double v, const double p) {
-      return ImVec2(low.x +
-                      float((v - v_ticks.min) / (v_ticks.max - v_ticks.min)) *
-                        (high.x - low.x),
-                    high.y -
-                      float((p - p_ticks.min) / (p_ticks.max - p_ticks.min)) *
-                        (high.y - low.y));
-    };
-    const ImU32 ink = ImGui::GetColorU32(ImGuiCol_Text);
-    draw->AddRect(low, high, ink);
-    for (const double v : v_ticks.values)
-      {
-        const std::string label = v_ticks.label(v);
-        const ImVec2      x     = at(v, p_ticks.min);
-        draw->AddLine(x, ImVec2(x.x, x.y - 4), ink);
-        draw->AddText(ImVec2(x.x - 0.5f * ImGui::CalcTextSize(label.c_str()).x,
-                             x.y + 2),
-                      ink,
-                      label.c_str());
-      }
-    for (const double p : p_ticks.values)
-      {
-        const std::string label = p_ticks.label(p);
-        const ImVec2      y     = at(v_ticks.min, p);
-        draw->AddLine(y, ImVec2(y.x + 4, y.y), ink);
-        draw->AddText(ImVec2(y.x - ImGui::CalcTextSize(label.c_str()).x - 3,
-                             y.y - 0.5f * text),
-                      ink,
-                      label.c_str());
-      }
-    const char *x_label = "Volume [mL]";
-    draw->AddText(ImVec2(0.5f * (low.x + high.x) -
-                           0.5f * ImGui::CalcTextSize(x_label).x,
-                         high.y + 1.2f * text),
-                  ink,
-                  x_label);
-    draw->AddText(ImVec2(low.x + 4, low.y + 2), ink, "p [mmHg]");
-
-    draw->PushClipRect(low, high, true);
-    for (const bool left : {true, false})
-      {
-        std::vector<ImVec2> line;
-        for (std::size_t k = 0; k < trace.size(); ++k)
-          line.push_back(
-            at(trace.states[k][left ? CirculationState::V_LV
-                                    : CirculationState::V_RV],
-               left ? trace.pressures[k].p_LV : trace.pressures[k].p_RV));
-        draw->AddPolyline(line.data(),
-                          static_cast<int>(line.size()),
-                          colour(left ? render::palette::orange
-                                      : render::palette::sky_blue),
-                          ImDrawFlags_None,
-                          1.5f);
-      }
-    // The marker: the trace's sample at the state's time (none if the
-    // trace has no such sample, e.g. traces.csv of another run).
-    const std::optional<std::size_t> now =
-      shown ? run_.find_sample(shown->time) : std::nullopt;
-    if (now)
-      {
-        draw->AddCircleFilled(at(trace.states[*now][CirculationState::V_LV],
-                                 trace.pressures[*now].p_LV),
-                              5.0f,
-                              colour(render::palette::orange));
-        draw->AddCircleFilled(at(trace.states[*now][CirculationState::V_RV],
-                                 trace.pressures[*now].p_RV),
-                              5.0f,
-                              colour(render::palette::sky_blue));
-      }
-    draw->PopClipRect();
+    draw->AddRectFilled(origin,
+                        ImVec2(origin.x + width, origin.y + height),
+                        IM_COL32(255, 255, 255, 255));
+    render::paint_figure(figure,
+                         {ImGui::GetFont(),
+                          ImGui::GetFont(),
+                          ImGui::GetFontSize()},
+                         origin,
+                         ImVec2(width, height),
+                         draw);
   }
 
   void
