@@ -134,7 +134,9 @@ heartloop_setup_dealii_target(heartloop_fibers)
 target_link_libraries(heartloop_fibers heartloop_numerics heartloop_geometry heartloop_core)
 
 add_library(heartloop_ep STATIC
+  solver/ep/conduction_velocity.cc
   solver/ep/ep_run_parameters.cc
+  solver/ep/fast_layer.cc
   solver/ep/monodomain_parameters.cc
   solver/ep/monodomain_solver.cc
   solver/ep/prepaced_cell.cc)

@@ -64,6 +64,7 @@ add_library(heartloop_app_commands STATIC
   commands/mesh_command.cc
   commands/movie_command.cc
   commands/niederer_command.cc
+  commands/tune_cv_command.cc
   commands/params_command.cc
   commands/render_command.cc
   commands/replay_command.cc

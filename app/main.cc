@@ -13,6 +13,7 @@
 #include "app/commands/replay_command.h"
 #include "app/commands/run_command.h"
 #include "app/commands/study_command.h"
+#include "app/commands/tune_cv_command.h"
 #include "app/exit_codes.h"
 #include "app/version.h"
 
@@ -78,6 +79,7 @@ main(int argc, char **argv)
   app::StudyOptions     study_options;
   app::MovieOptions     movie_options;
   app::ReplayOptions    replay_options;
+  app::TuneCvOptions    tune_cv_options;
   const CLI::App       *run    = app::add_run_command(cli, run_options);
   const CLI::App       *params = app::add_params_command(cli, params_options);
   const CLI::App *compare      = app::add_compare_command(cli, compare_options);
@@ -89,9 +91,10 @@ main(int argc, char **argv)
   const CLI::App *render   = app::add_render_command(cli, render_options);
   const CLI::App *mechanics =
     app::add_mechanics_command(cli, mechanics_options);
-  const CLI::App *study  = app::add_study_command(cli, study_options);
-  const CLI::App *movie  = app::add_movie_command(cli, movie_options);
-  const CLI::App *replay = app::add_replay_command(cli, replay_options);
+  const CLI::App *study   = app::add_study_command(cli, study_options);
+  const CLI::App *movie   = app::add_movie_command(cli, movie_options);
+  const CLI::App *replay  = app::add_replay_command(cli, replay_options);
+  const CLI::App *tune_cv = app::add_tune_cv_command(cli, tune_cv_options);
 
   // 2. Parse; a bad command line is bad input.
   try
@@ -130,6 +133,11 @@ main(int argc, char **argv)
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
       return app::ep(ep_options);
+    }
+  if (tune_cv->parsed())
+    {
+      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+      return app::tune_cv(tune_cv_options);
     }
   if (niederer->parsed())
     {

@@ -103,11 +103,27 @@ namespace app
           solver::fibers::FiberGenerator(triangulation, parameters.fibers)
             .generate();
         std::unique_ptr<MonodomainSolver> solver;
+        MonodomainParameters electrophysiology = parameters.electrophysiology;
         try
           {
+            // The conductivities calibrated to this mesh, if asked for.
+            const auto &cv = electrophysiology.conduction_velocity;
+            if (cv.calibrate)
+              {
+                const solver::ep::ConductivityCalibration calibration =
+                  solver::ep::calibrate_conductivities(
+                    electrophysiology,
+                    cv.element_size > 0
+                      ? cv.element_size
+                      : solver::ep::mean_edge_length(triangulation),
+                    parameters.ep_run.cell_cache_folder,
+                    comm);
+                report_calibration(calibration, comm);
+                electrophysiology.myocardium = calibration.myocardium;
+                electrophysiology.fast_layer = calibration.fast_layer;
+              }
             solver =
-              std::make_unique<MonodomainSolver>(parameters.electrophysiology,
-                                                 fibers);
+              std::make_unique<MonodomainSolver>(electrophysiology, fibers);
           }
         catch (const solver::core::InputError &error)
           {
@@ -200,9 +216,11 @@ namespace app
         double      latest     = -1;
         for (const auto dof : solver->dof_handler().locally_owned_dofs())
           latest = std::max(latest, activation[dof]);
-        latest                  = dealii::Utilities::MPI::max(latest, comm);
-        const auto   n_inactive = solver->n_inactive_nodes();
-        const double seconds    = std::chrono::duration<double>(
+        latest                = dealii::Utilities::MPI::max(latest, comm);
+        const auto n_inactive = solver->n_inactive_nodes();
+        const solver::ep::FastLayer::Extent layer =
+          solver->fast_layer().extent(); // collective
+        const double seconds = std::chrono::duration<double>(
                                  std::chrono::steady_clock::now() - start)
                                  .count();
         if (is_root)
@@ -239,8 +257,20 @@ namespace app
             report["time_step_ms"]             = dt;
             report["total_activation_time_ms"] = latest;
             report["nodes_never_activated"]    = n_inactive;
-            report["mean_cg_iterations"]       = solver->average_n_iterations();
-            report["wall_seconds"]             = seconds;
+            // The fast endocardial layer (solver/ep/fast_layer.h).
+            for (unsigned k = 0; k < 2; ++k)
+              report["fast_layer"][k == 0 ? "lv" : "rv"] = {
+                {"volume_mL",
+                 solver::core::millilitre_per_cubic_metre * layer.volume[k]},
+                {"endocardial_area_cm2",
+                 solver::core::square_centimetre_per_square_metre *
+                   layer.endocardial_area[k]},
+                {"mean_thickness_mm",
+                 solver::core::millimetre_per_metre * layer.thickness[k]}};
+            report["fast_layer"]["endocardial_faces"] = layer.endocardial_faces;
+            report["fast_layer"]["covered_faces"]     = layer.covered_faces;
+            report["mean_cg_iterations"] = solver->average_n_iterations();
+            report["wall_seconds"]       = seconds;
             solver::io::AtomicFile::write(out / "ep_report.json",
                                           report.dump(2) + "\n");
             std::printf("total activation time %.1f ms (%llu nodes never "

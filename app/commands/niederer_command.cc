@@ -8,6 +8,8 @@
 #include "render/backends/figure_renderer.h"
 #include "render/backends/png_file.h"
 #include "solver/core/scene.h"
+#include "solver/ep/conduction_velocity.h"
+#include "solver/ep/ep_run_parameters.h"
 #include "solver/io/atomic_file.h"
 #include "solver/verification/niederer_benchmark.h"
 
@@ -91,6 +93,13 @@ namespace app
     command
       ->add_option("--dt", options.dt, "time steps [ms] (default: the scene's)")
       ->delimiter(',');
+    command
+      ->add_option("--calibrated",
+                   options.calibrated,
+                   "node spacings [mm] of extra rows whose conductivities are "
+                   "calibrated to the spacing and time step (targets: the "
+                   "benchmark's conductivities on a converged strand)")
+      ->delimiter(',');
     command->add_option("--out",
                         options.output_directory,
                         "output folder (default: out/niederer)");
@@ -152,8 +161,9 @@ namespace app
         // 2. The runs, coarsest first; the report is rewritten after each, so
         //    that a study stopped early still documents what it finished.
         std::vector<solver::verification::NiedererResult> results;
-        const std::size_t n_runs       = dxs.size() * dts.size();
-        const auto        write_report = [&]() {
+        const std::size_t                                 n_runs =
+          (dxs.size() + options.calibrated.size()) * dts.size();
+        const auto write_report = [&]() {
           fs::create_directories(out);
           if (report.has_parent_path())
             fs::create_directories(report.parent_path());
@@ -214,26 +224,28 @@ namespace app
           std::ostringstream md;
           md << "# Niederer et al. 2011 benchmark: activation times\n\n"
              << (results.size() < n_runs
-                          ? "**Partial: " + std::to_string(results.size()) + " of " +
+                   ? "**Partial: " + std::to_string(results.size()) + " of " +
                        std::to_string(n_runs) +
                        " runs done; the rest are still running or were "
-                              "stopped.**\n\n"
-                          : std::string())
+                       "stopped.**\n\n"
+                   : std::string())
              << "Written by `heartloop niederer " << options.scene_file
              << "` on " << dealii::Utilities::MPI::n_mpi_processes(comm)
              << " rank(s). Setup: docs/electrophysiology.md; slab 20 x 7 x 3 "
-                       "mm, fibers along x, TTP06 "
-                       "epicardial cells from the standard initial state, stimulus "
-                       "[0, 1.5]^3 mm, 50 000 uA/cm^3 for 2 ms; "
-                       "activation = first upward crossing of 0 mV, linear in time. "
-                       "Nothing is tuned to the published "
-                       "values.\n\n"
+                "mm, fibers along x, TTP06 "
+                "epicardial cells from the standard initial state, stimulus "
+                "[0, 1.5]^3 mm, 50 000 uA/cm^3 for 2 ms; "
+                "activation = first upward crossing of 0 mV, linear in time. "
+                "Nothing is tuned to the published "
+                "values.\n\n"
              << "| dx [mm] | dt [ms] | P1 | P2 | P3 | P4 | P5 | P6 | P7 | P8 | "
-                       "P9 | nodes | CG/step | wall [s] |\n"
+                "P9 | nodes | CG/step | wall [s] |\n"
              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
           for (const auto &r : results)
             {
-              md << "| " << format(r.dx, "%g") << " | " << format(r.dt, "%g");
+              md << "| " << format(r.dx, "%g")
+                 << (r.calibrated ? " calibrated" : "") << " | "
+                 << format(r.dt, "%g");
               for (const double t : r.point_activation_times)
                 md << " | " << format(t);
               md << " | " << r.n_nodes << " | "
@@ -241,8 +253,18 @@ namespace app
                  << format(r.wall_time, "%.1f") << " |\n";
             }
           md << "\nTimes in ms. Activation along the P1–P8 diagonal: "
-                       "![diagonal]("
+                "![diagonal]("
              << plot.filename().string() << ")\n";
+          for (const auto &r : results)
+            if (r.calibrated)
+              md << "\nCalibrated at dx = " << format(r.dx, "%g")
+                 << " mm, dt = " << format(r.dt, "%g")
+                 << " ms (heartloop tune-cv; the benchmark's conductivities "
+                    "on the converged strand as targets): sigma_l = "
+                 << format(r.conductivities.longitudinal, "%.4g")
+                 << ", sigma_t = sigma_n = "
+                 << format(r.conductivities.transversal, "%.4g")
+                 << " mS/cm (benchmark: 1.334, 0.1761).\n";
           solver::io::AtomicFile::write(report, md.str());
         };
         for (const double dx : dxs)
@@ -267,6 +289,31 @@ namespace app
                     results.back().wall_time);
                   write_report();
                 }
+            }
+        for (const double dx : options.calibrated)
+          for (const double dt : dts)
+            {
+              solver::ep::MonodomainParameters benchmark =
+                solver::verification::niederer_parameters(dt);
+              benchmark.conduction_velocity.calibrate = true;
+              const solver::ep::ConductivityCalibration calibration =
+                solver::ep::calibrate_conductivities(
+                  benchmark, dx, solver::ep::default_cache_folder(), comm);
+              // Fibers along x: sigma_l calibrated, sigma_t = sigma_n.
+              const solver::ep::Conductivities sigma = calibration.myocardium;
+              if (is_root)
+                std::fprintf(stderr,
+                             "niederer: dx = %g mm, dt = %g ms, calibrated "
+                             "sigma %.4g / %.4g / %.4g mS/cm ...\n",
+                             dx,
+                             dt,
+                             sigma.longitudinal,
+                             sigma.transversal,
+                             sigma.normal);
+              results.push_back(solver::verification::run_niederer(
+                dx, dt, end_time, comm, sigma));
+              if (is_root)
+                write_report();
             }
         if (!is_root)
           return success;

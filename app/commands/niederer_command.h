@@ -14,6 +14,9 @@ namespace app
     std::string         scene_file = "scenes/niederer_slab.prm";
     std::vector<double> dx; ///< [mm]; empty: the scene's list
     std::vector<double> dt; ///< [ms]; empty: the scene's list
+    /// [mm]: extra rows with conductivities calibrated to these spacings
+    /// (and each dt; solver/ep/conduction_velocity.h).
+    std::vector<double> calibrated;
     std::string         output_directory;
     std::string         report; ///< markdown report; empty: <out>/niederer.md
   };

@@ -184,7 +184,16 @@ namespace app
             return run_failure;
           }
       }
-    coupled_->refine_and_generate_fibers();
+    try
+      {
+        coupled_->refine_and_generate_fibers();
+      }
+    catch (const solver::core::InputError &error)
+      {
+        return bad_input(error);
+      }
+    if (coupled_->calibration())
+      report_calibration(*coupled_->calibration(), comm_);
 
     // 3. The model at the circulation's state, inflated to its volumes; a
     // resumed run takes the checkpoint's state instead (the inflation and

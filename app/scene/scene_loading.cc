@@ -109,4 +109,38 @@ namespace app
     return cell.state;
   }
 
+
+  void
+  report_calibration(const solver::ep::ConductivityCalibration &c,
+                     const MPI_Comm                             comm)
+  {
+    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    std::fprintf(stderr,
+                 "conductivities calibrated to EP elements of %.3g mm: "
+                 "sigma %.3g/%.3g/%.3g mS/cm (%.3g/%.3g/%.3g m/s, target "
+                 "%.3g/%.3g/%.3g), fast layer %.3g/%.3g/%.3g mS/cm "
+                 "(%.3g/%.3g/%.3g m/s, target %.3g/%.3g/%.3g); %s %s\n",
+                 c.element_size,
+                 c.myocardium.longitudinal,
+                 c.myocardium.transversal,
+                 c.myocardium.normal,
+                 c.myocardium_velocities[0],
+                 c.myocardium_velocities[1],
+                 c.myocardium_velocities[2],
+                 c.myocardium_targets[0],
+                 c.myocardium_targets[1],
+                 c.myocardium_targets[2],
+                 c.fast_layer.longitudinal,
+                 c.fast_layer.transversal,
+                 c.fast_layer.normal,
+                 c.fast_layer_velocities[0],
+                 c.fast_layer_velocities[1],
+                 c.fast_layer_velocities[2],
+                 c.fast_layer_targets[0],
+                 c.fast_layer_targets[1],
+                 c.fast_layer_targets[2],
+                 c.loaded_from_cache ? "loaded from" : "computed, cached in",
+                 c.cache_file.string().c_str());
+  }
 } // namespace app

@@ -5,6 +5,7 @@
 #include "app/scene/heartloop_parameters.h"
 
 #include "solver/core/scene.h"
+#include "solver/ep/conduction_velocity.h"
 #include "solver/ep/ttp06_cell.h"
 
 #include <deal.II/distributed/tria.h>
@@ -48,4 +49,10 @@ namespace app
   /// one line on stderr says which.
   solver::ep::Ttp06State
   prepaced_cell(const HeartloopParameters &parameters, MPI_Comm comm);
+
+  /// One line on stderr (rank 0): the calibrated conductivities, the
+  /// velocities they reach and where they came from.
+  void
+  report_calibration(const solver::ep::ConductivityCalibration &calibration,
+                     MPI_Comm                                   comm);
 } // namespace app

@@ -28,6 +28,11 @@ namespace solver::core
   constexpr double metre_per_millimetre = 1e-3;
   /// @}
 
+  /// @name Area
+  /// @{
+  constexpr double square_centimetre_per_square_metre = 1e4;
+  /// @}
+
   /// @name Volume
   /// @{
   constexpr double millilitre_per_cubic_metre = 1e6;

@@ -110,11 +110,27 @@ namespace solver::coupling
     if (p.coupling.ep_refinements > 0)
       fine_fibers_.emplace(
         fibers::FiberGenerator(ep_mesh_, p.fibers).generate());
+    electrophysiology_ = p.electrophysiology;
+    calibration_.reset();
+    const ep::ConductionVelocityParameters &cv =
+      p.electrophysiology.conduction_velocity;
+    if (cv.calibrate)
+      {
+        calibration_ =
+          ep::calibrate_conductivities(p.electrophysiology,
+                                       cv.element_size > 0
+                                         ? cv.element_size
+                                         : ep::mean_edge_length(ep_mesh()),
+                                       p.ep_run.cell_cache_folder,
+                                       mechanics_mesh_.get_communicator());
+        electrophysiology_.myocardium = calibration_->myocardium;
+        electrophysiology_.fast_layer = calibration_->fast_layer;
+      }
     const std::set<dealii::types::boundary_id> lv{id::lv_endocardium};
     const std::set<dealii::types::boundary_id> rv{id::rv_endocardium_free_wall,
                                                   id::rv_endocardium_septum};
     setup_ = std::make_unique<ElectromechanicsSetup>(ElectromechanicsSetup{
-      p.electrophysiology,
+      electrophysiology_,
       p.mechanics,
       p.activation,
       *network_,

@@ -10,6 +10,7 @@
 #include "solver/coupling/electromechanics.h"
 #include "solver/coupling/model_parameters.h"
 #include "solver/coupling/reference_configuration.h"
+#include "solver/ep/conduction_velocity.h"
 #include "solver/ep/ttp06_cell.h"
 #include "solver/fibers/fiber_field.h"
 
@@ -77,9 +78,19 @@ namespace solver::coupling
     move_to_reference(const std::vector<dealii::Point<3>> &vertices);
 
     /// Refines the EP mesh (coupling/ep refinements) and generates the
-    /// fibers on both meshes: after Omega_0 is in place.
+    /// fibers on both meshes: after Omega_0 is in place. With
+    /// electrophysiology/conduction velocity/calibrate, the conductivities
+    /// are then calibrated to the EP mesh (calibration()).
+    /// @throws core::InputError for targets the EP mesh cannot reach.
     void
     refine_and_generate_fibers();
+
+    /// The conductivity calibration, if the scene asked for one.
+    const std::optional<ep::ConductivityCalibration> &
+    calibration() const
+    {
+      return calibration_;
+    }
 
     /// A new Electromechanics at @p state, not inflated (a checkpoint's
     /// state replaces the inflation). @throws core::InputError.
@@ -124,7 +135,10 @@ namespace solver::coupling
     dealii::parallel::distributed::Triangulation<3> mechanics_mesh_, ep_mesh_;
     std::optional<activation::Rdq18Ann>             network_;
     std::optional<fibers::FiberField>               fibers_, fine_fibers_;
-    std::unique_ptr<ElectromechanicsSetup>          setup_;
-    std::unique_ptr<Electromechanics>               model_;
+    /// The scene's electrophysiology, with calibrated conductivities.
+    ep::MonodomainParameters                   electrophysiology_;
+    std::optional<ep::ConductivityCalibration> calibration_;
+    std::unique_ptr<ElectromechanicsSetup>     setup_;
+    std::unique_ptr<Electromechanics>          model_;
   };
 } // namespace solver::coupling

@@ -45,13 +45,16 @@ namespace solver::ep
     cell_cache_folder = prm.get("cell cache folder");
     prm.leave_subsection();
     if (cell_cache_folder.empty())
-      {
-        const char *xdg  = std::getenv("XDG_CACHE_HOME");
-        const char *home = std::getenv("HOME");
-        cell_cache_folder =
-          xdg != nullptr && *xdg != '\0' ? std::string(xdg) + "/heartloop"
-          : home != nullptr ? std::string(home) + "/.cache/heartloop"
-                            : std::string(".heartloop-cache");
-      }
+      cell_cache_folder = default_cache_folder();
+  }
+
+  std::string
+  default_cache_folder()
+  {
+    const char *xdg  = std::getenv("XDG_CACHE_HOME");
+    const char *home = std::getenv("HOME");
+    return xdg != nullptr && *xdg != '\0' ? std::string(xdg) + "/heartloop"
+           : home != nullptr ? std::string(home) + "/.cache/heartloop"
+                             : std::string(".heartloop-cache");
   }
 } // namespace solver::ep

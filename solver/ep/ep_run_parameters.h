@@ -21,4 +21,9 @@ namespace solver::ep
     void
     parse(dealii::ParameterHandler &prm);
   };
+
+  /// $XDG_CACHE_HOME/heartloop, else ~/.cache/heartloop, else
+  /// .heartloop-cache: where cached cells and calibrations go by default.
+  std::string
+  default_cache_folder();
 } // namespace solver::ep

@@ -309,6 +309,37 @@ namespace solver::ep
                       "[ms] onsets on the RV septum and the RV free wall");
     prm.leave_subsection();
 
+    prm.enter_subsection("conduction velocity");
+    prm.declare_entry("calibrate",
+                      "false",
+                      Bool(),
+                      "tune the conductivities to the EP element size, time "
+                      "step and cells, so that fronts run at the target "
+                      "velocities (a coarse mesh slows them down; "
+                      "docs/electrophysiology.md)");
+    prm.declare_entry("targets",
+                      "converged",
+                      Selection("converged|given"),
+                      "'converged': the velocities of the conductivities "
+                      "above on a converged strand (0.05 mm, 0.005 ms); "
+                      "'given': the velocities below");
+    prm.declare_entry("myocardium velocities",
+                      "0.6, 0.4, 0.2",
+                      List(Double(), 3, 3, ","),
+                      "[m/s] along f0, s0, n0 outside the fast layer "
+                      "(targets = given)");
+    prm.declare_entry("fast layer velocities",
+                      "1.2, 0.8, 0.4",
+                      List(Double(), 3, 3, ","),
+                      "[m/s] along f0, s0, n0 in the fast layer (targets = "
+                      "given)");
+    prm.declare_entry("element size",
+                      "0",
+                      Double(0),
+                      "[mm] the element size calibrated for; 0: the mean edge "
+                      "length of the EP mesh");
+    prm.leave_subsection();
+
     for (unsigned k = 1; k <= max_stimuli; ++k)
       declare_stimulus(prm, k);
     prm.leave_subsection();
@@ -339,6 +370,31 @@ namespace solver::ep
     five_site.radius    = prm.get_double("radius");
     five_site.lv_onsets = get_times<3>(prm, "lv onsets");
     five_site.rv_onsets = get_times<2>(prm, "rv onsets");
+    prm.leave_subsection();
+
+    prm.enter_subsection("conduction velocity");
+    ConductionVelocityParameters &cv = conduction_velocity;
+    cv.calibrate                     = prm.get_bool("calibrate");
+    cv.targets                       = prm.get("targets") == "given"
+                                         ? ConductionVelocityParameters::Targets::given
+                                         : ConductionVelocityParameters::Targets::converged;
+    cv.element_size                  = prm.get_double("element size");
+    for (const auto &[entry, velocities] :
+         {std::pair{"myocardium velocities", &cv.myocardium_velocities},
+          std::pair{"fast layer velocities", &cv.fast_layer_velocities}})
+      {
+        const std::vector<double> values = dealii::Utilities::string_to_double(
+          dealii::Utilities::split_string_list(prm.get(entry), ','));
+        AssertDimension(values.size(), 3);
+        for (unsigned k = 0; k < 3; ++k)
+          {
+            if (!(values[k] > 0) || !(values[k] < 100))
+              throw core::InputError(entry_path("conduction velocity", entry),
+                                     "velocities must be positive and below "
+                                     "100 m/s [m/s]");
+            (*velocities)[k] = values[k];
+          }
+      }
     prm.leave_subsection();
 
     stimuli.clear();

@@ -73,6 +73,25 @@ namespace solver::ep
     std::array<double, 2> rv_onsets; ///< [ms], Table A.1: 5, 5
   };
 
+  /// Calibration of the conductivities to the EP element size (subsection
+  /// "conduction velocity"; solver/ep/conduction_velocity.h).
+  struct ConductionVelocityParameters
+  {
+    enum class Targets
+    {
+      converged, ///< the scene's sigma on a converged strand
+      given      ///< the velocities below
+    };
+
+    bool    calibrate = false;
+    Targets targets   = Targets::converged;
+    /// Along f0, s0, n0 [m/s] (targets = given).
+    std::array<double, 3> myocardium_velocities{{0, 0, 0}};
+    std::array<double, 3> fast_layer_velocities{{0, 0, 0}};
+    /// [mm]; 0: the EP mesh's mean edge length.
+    double element_size = 0;
+  };
+
   struct MonodomainParameters
   {
     enum class IonicModel
@@ -109,7 +128,8 @@ namespace solver::ep
     /// The stimuli repeat with this period [ms]; 0: once. Not a scene entry:
     /// the coupled model sets it to time/heartbeat period, so that every
     /// heartbeat is paced.
-    double pacing_period = 0;
+    double                       pacing_period = 0;
+    ConductionVelocityParameters conduction_velocity;
 
     static void
     declare(dealii::ParameterHandler &prm);

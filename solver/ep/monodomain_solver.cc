@@ -261,6 +261,7 @@ namespace solver::ep
                                      const fibers::FiberField   &fibers)
       : parameters_(parameters)
       , fibers_(fibers)
+      , fast_layer_(fibers, parameters.fast_layer_threshold)
       , dof_handler_(fibers.dof_handler)
       , communicator_(fibers.dof_handler->get_communicator())
       , locally_owned_(fibers.dof_handler->locally_owned_dofs())
@@ -416,7 +417,7 @@ namespace solver::ep
     for (auto &direction : directions)
       for (auto &component : direction)
         component.resize(n_q);
-    std::vector<double>               phi_fast(n_q);
+    std::vector<double>               fast(n_q); // chi_h of FastLayer
     std::vector<dealii::Tensor<2, 3>> F(n_q,
                                         dealii::unit_symmetric_tensor<3>());
 
@@ -443,7 +444,7 @@ namespace solver::ep
           for (unsigned k = 0; k < 3; ++k)
             for (unsigned d = 0; d < 3; ++d)
               fe_values.get_function_values((*fields[k])[d], directions[k][d]);
-          fe_values.get_function_values(fibers_.phi_fast, phi_fast);
+          fe_values.get_function_values(fast_layer_.indicator(), fast);
           if (deformation_)
             deformation_(fe_values, F);
 
@@ -453,9 +454,11 @@ namespace solver::ep
             {
               // Paper Sec. 2.2.1: D from the renormalized Q1 interpolants of
               // the nodal directions, pushed forward by F, then pulled back.
-              const bool fast = phi_fast[q] <= parameters_.fast_layer_threshold;
-              const std::array<double, 3> &sigma =
-                fast ? sigma_fast : sigma_myo;
+              // sigma_k(phi_fast) with the layer at the nodes (FastLayer).
+              std::array<double, 3> sigma;
+              for (unsigned k = 0; k < 3; ++k)
+                sigma[k] =
+                  sigma_myo[k] + fast[q] * (sigma_fast[k] - sigma_myo[k]);
               dealii::Tensor<2, 3> D;
               for (unsigned k = 0; k < 3; ++k)
                 {

@@ -3,6 +3,7 @@
 // (Trilinos), MPI-parallel. Needs the fiber field of solver/fibers.
 #pragma once
 
+#include "solver/ep/fast_layer.h"
 #include "solver/ep/monodomain_parameters.h"
 #include "solver/fibers/fiber_field.h"
 
@@ -44,7 +45,8 @@ namespace solver::ep
    *          {\|\mathbf F\mathbf a_k\|^2}, \f]
    * \f$\mathbf a_k=\mathbf f_0,\mathbf s_0,\mathbf n_0\f$, with
    * \f$\sigma_k=\sigma_{k,fast}\f$ where \f$\phi_{fast}\le\epsilon\f$ and
-   * \f$\sigma_{k,myo}\f$ elsewhere, homogeneous Neumann conditions (eq.
+   * \f$\sigma_{k,myo}\f$ elsewhere (the layer taken at the nodes and
+   * interpolated, FastLayer), homogeneous Neumann conditions (eq.
    * (EP3)), and the TTP06 cell (eq. (EP2)) at every node.
    *
    * Scheme (paper Sec. 3.1, \f$(\mathscr E_{IMEX})\f$): BDF2 (BDF1 for the
@@ -179,6 +181,13 @@ namespace solver::ep
       return *dof_handler_;
     }
 
+    /// The fast endocardial layer the conductivities use.
+    const FastLayer &
+    fast_layer() const
+    {
+      return fast_layer_;
+    }
+
     /// u^n [mV], ghosted. Collective (imports the ghosts).
     const Vector &
     potential() const;
@@ -234,6 +243,7 @@ namespace solver::ep
 
     MonodomainParameters                         parameters_;
     const fibers::FiberField                    &fibers_;
+    FastLayer                                    fast_layer_;
     std::shared_ptr<const dealii::DoFHandler<3>> dof_handler_;
     MPI_Comm                                     communicator_;
     dealii::IndexSet                             locally_owned_;

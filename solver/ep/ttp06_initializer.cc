@@ -2,6 +2,7 @@
 #include "solver/ep/ttp06_initializer.h"
 
 #include "solver/io/atomic_file.h"
+#include "solver/io/cache_key.h"
 
 #include <nlohmann/json.hpp>
 
@@ -16,26 +17,6 @@ namespace solver::ep
     // Bump when the equations or the time stepping change: old caches then
     // no longer match.
     constexpr const char *model_version = "ttp06-epi-cellml/1";
-
-    std::string
-    round_trip(const double value)
-    {
-      char buffer[32];
-      std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-      return buffer;
-    }
-
-    std::uint64_t
-    fnv1a(const std::string &text)
-    {
-      std::uint64_t hash = 14695981039346656037ull;
-      for (const unsigned char c : text)
-        {
-          hash ^= c;
-          hash *= 1099511628211ull;
-        }
-      return hash;
-    }
   } // namespace
 
   Ttp06Initializer::Ttp06Initializer(const Ttp06Parameters &parameters,
@@ -50,26 +31,23 @@ namespace solver::ep
   {
     std::string text = model_version;
     for (const auto &[name, value] : parameters_.entries())
-      text += ";" + name + "=" + round_trip(value);
-    text += ";dt=" + round_trip(protocol_.dt);
-    text += ";period=" + round_trip(protocol_.period);
+      text += ";" + name + "=" + io::round_trip(value);
+    text += ";dt=" + io::round_trip(protocol_.dt);
+    text += ";period=" + io::round_trip(protocol_.period);
     text += ";n_beats=" + std::to_string(protocol_.n_beats);
-    text += ";stimulus_amplitude=" + round_trip(protocol_.stimulus_amplitude);
-    text += ";stimulus_duration=" + round_trip(protocol_.stimulus_duration);
+    text +=
+      ";stimulus_amplitude=" + io::round_trip(protocol_.stimulus_amplitude);
+    text += ";stimulus_duration=" + io::round_trip(protocol_.stimulus_duration);
     for (const Ttp06VariableInfo &v : ttp06_variables())
-      text += ";" + std::string(v.name) + "_0=" + round_trip(v.initial_value);
+      text +=
+        ";" + std::string(v.name) + "_0=" + io::round_trip(v.initial_value);
     return text;
   }
 
   std::string
   Ttp06Initializer::key() const
   {
-    char buffer[17];
-    std::snprintf(buffer,
-                  sizeof(buffer),
-                  "%016llx",
-                  static_cast<unsigned long long>(fnv1a(canonical_inputs())));
-    return buffer;
+    return io::cache_key(canonical_inputs());
   }
 
   std::filesystem::path

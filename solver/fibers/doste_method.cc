@@ -20,7 +20,7 @@ namespace solver::fibers
   double
   DosteMethod::transmural_coordinate(const NodalPotentials &p) const
   {
-    return std::clamp(p.in_lv() ? 1 - p.xi : 1 + p.xi / 2, 0.0, 1.0);
+    return p.ventricular_transmural_distance();
   }
 
   Frame

@@ -24,7 +24,7 @@ namespace solver::fibers
    * (TV, PV in the RV). The idealized biventricle has one flat base and no
    * outflow tracts, so w = 1 (no outflow-tract angles), and the ring of each
    * ventricle is its part of the base: psi_lv_base is 1 on the basal faces
-   * with mean xi > 0 (xi_hat > 2/3), psi_rv_base on the others, both 0 at
+   * with mean xi > 0, psi_rv_base on the others, both 0 at
    * the apex vertex.
    */
   class DosteMethod : public RuleBasedMethod

@@ -41,13 +41,20 @@ namespace solver::fibers
    * - phi in [0, 1]: the transmural coordinate the method interpolates the
    *   angles with, 0 on the endocardium, 1 on the epicardium.
    * - psi in [0, 1]: apico-basal, 0 at the apex, 1 on the base.
-   * - xi_hat = (xi + 2) / 3 in [0, 1]: normalised inter-ventricular distance,
-   *   1 on the LV endocardium, 0 on the RV endocardium, 2/3 on the
-   *   epicardium (paper Sec. 2.2.2: xi_hat scales the RV active tension).
+   * - xi_hat in [0, 1]: normalised inter-ventricular distance, harmonic with
+   *   1 on the LV endocardium, 0 on the RV endocardium and no flux through
+   *   the epicardium and the base: ~1 across the LV free wall, ~0 across the
+   *   RV free wall, a smooth transition across the septum (paper Sec. 2.2.3:
+   *   it scales the active tension, T_a [xi_hat + C_r (1 - xi_hat)];
+   *   Appendix B: it weights the base condition).
    * - phi_fast in [0, 1]: distance from the endocardium for the fast
-   *   endocardial layer phi_fast <= epsilon (paper Sec. 2.2.1, Lee 2019): the
-   *   Laplace solution 0 on both endocardia, 1 on the epicardium, the same
-   *   for every method.
+   *   endocardial layer phi_fast <= epsilon (paper Sec. 2.2.1, Lee 2019):
+   *   the transmural distance within each ventricle from xi (1 - xi in the
+   *   LV, 1 + xi / 2 in the RV), 0 on both endocardia, 1 on the epicardium
+   *   and on the septal surface xi = 0; the same for every method. (The
+   *   Laplace solution 0 on both endocardia and 1 on the epicardium is
+   *   below 1e-3 across the middle of the septum, far from any epicardium:
+   *   it made the whole septum "endocardial".)
    *
    * Lifetime: the DoFHandler refers to the triangulation the field was
    * generated on, which must outlive the field.

@@ -72,6 +72,14 @@ namespace solver::fibers
     solve(Potential::phi_epi, {{lv, 0}, {rv, 0}, {epi, 1}});
     solve(Potential::xi, {{lv, 1}, {rv, -2}, {epi, 0}});
     solve(Potential::psi, {{apex, 0}, {base, 1}});
+    // The normalized inter-ventricular distance of the active tension
+    // T_a [xi_hat + C_r (1 - xi_hat)] (paper Sec. 2.2.3) and of the base
+    // weights (Appendix B: xi_hat ~ 1 on the LV base, ~ 0 on the RV base, a
+    // smooth transition in the septum): harmonic, 1 on the LV endocardium,
+    // 0 on the RV endocardium and no flux through the epicardium and the
+    // base, so that it is ~1 across the LV free wall, ~0 across the RV free
+    // wall and changes across the septum (and the RV insertions) only.
+    solve(Potential::xi_hat, {{lv, 1}, {rv, 0}});
 
     // Without valve rings, the base of each ventricle is where xi says
     // (DosteMethod); the owner of a dof sees all faces around it.
@@ -112,6 +120,7 @@ namespace solver::fibers
           case Potential::phi_epi:
           case Potential::xi:
           case Potential::psi:
+          case Potential::xi_hat:
             break;
         }
 
@@ -143,6 +152,7 @@ namespace solver::fibers
       }
     Vector phi(owned, communicator);
     Vector xi_hat(owned, communicator);
+    Vector phi_fast(owned, communicator);
 
     for (const global_dof_index dof : owned)
       {
@@ -183,8 +193,9 @@ namespace solver::fibers
             s0[d][dof]         = sheet[d];
             n0[d][dof]         = normal[d];
           }
-        phi[dof]    = method->transmural_coordinate(p);
-        xi_hat[dof] = (p.xi + 2) / 3;
+        phi[dof]      = method->transmural_coordinate(p);
+        phi_fast[dof] = p.ventricular_transmural_distance();
+        xi_hat[dof]   = std::clamp(value(Potential::xi_hat, dof), 0.0, 1.0);
       }
 
     const auto ghosted = [&](Vector &owned_vector) {
@@ -203,9 +214,8 @@ namespace solver::fibers
     field.phi    = ghosted(phi);
     field.xi_hat = ghosted(xi_hat);
     field.psi.reinit(owned, relevant, communicator);
-    field.psi = solutions.at(Potential::psi);
-    field.phi_fast.reinit(owned, relevant, communicator);
-    field.phi_fast = solutions.at(Potential::phi_epi);
+    field.psi      = solutions.at(Potential::psi);
+    field.phi_fast = ghosted(phi_fast);
     return field;
   }
 } // namespace solver::fibers

@@ -30,6 +30,8 @@ namespace solver::fibers
           return "psi_lv_base";
         case Potential::psi_rv_base:
           return "psi_rv_base";
+        case Potential::xi_hat:
+          return "xi_hat";
       }
     return "";
   }

@@ -9,6 +9,8 @@
 
 #include <deal.II/base/tensor.h>
 
+#include <algorithm>
+
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -28,7 +30,8 @@ namespace solver::fibers
     xi,          ///< 1 on Gamma_endo^LV, -2 on Gamma_endo^RV, 0 on Gamma_epi
     psi,         ///< 1 on Gamma_base, 0 at the apex vertex
     psi_lv_base, ///< 1 on the LV part of Gamma_base (xi > 0), 0 at the apex
-    psi_rv_base  ///< 1 on the RV part of Gamma_base (xi <= 0), 0 at the apex
+    psi_rv_base, ///< 1 on the RV part of Gamma_base (xi <= 0), 0 at the apex
+    xi_hat       ///< 1 on Gamma_endo^LV, 0 on Gamma_endo^RV, no flux elsewhere
   };
 
   /// Name of a potential, as in LaplaceStatistics and docs.
@@ -58,6 +61,16 @@ namespace solver::fibers
     in_lv() const
     {
       return xi_average >= 0;
+    }
+
+    /// The transmural distance within the node's ventricle from xi: 1 - xi
+    /// in the LV, 1 + xi / 2 in the RV, in [0, 1]: 0 on its endocardium, 1
+    /// on the epicardium and on the septal surface xi = 0 where the two
+    /// ventricles meet (D-RBM's d; also the fast layer's phi_fast).
+    double
+    ventricular_transmural_distance() const
+    {
+      return std::clamp(in_lv() ? 1 - xi : 1 + xi / 2, 0.0, 1.0);
     }
   };
 

@@ -39,8 +39,8 @@ namespace solver::mechanics
           case Distribution::weighted:
             return {{xi_hat, 1 - xi_hat}};
           case Distribution::per_base:
-            return xi_hat >= 2.0 / 3.0 ? std::array<double, 2>{{1, 0}}
-                                       : std::array<double, 2>{{0, 1}};
+            return xi_hat >= 0.5 ? std::array<double, 2>{{1, 0}}
+                                 : std::array<double, 2>{{0, 1}};
           default: // uniform
             return {{1, 1}};
         }

@@ -116,7 +116,7 @@ namespace solver::mechanics
                       Selection("none|uniform|per-base|weighted"),
                       "Energy-consistent base traction (paper Appendix B): "
                       "none (traction-free), uniform (eq. B.5), per-base "
-                      "(LV base where xi_hat >= 2/3, eq. B.6) or weighted by "
+                      "(LV base where xi_hat >= 1/2, eq. B.6) or weighted by "
                       "xi_hat (eq. B.7, the paper's choice)");
     prm.declare_entry("linearization",
                       "exact",

@@ -132,10 +132,11 @@ namespace solver::verification
   }
 
   NiedererResult
-  run_niederer(const double   dx_mm,
-               const double   dt_ms,
-               const double   end_time_ms,
-               const MPI_Comm communicator)
+  run_niederer(const double                             dx_mm,
+               const double                             dt_ms,
+               const double                             end_time_ms,
+               const MPI_Comm                           communicator,
+               const std::optional<ep::Conductivities> &conductivities)
   {
     if (!(dx_mm > 0 && dx_mm <= 1.5) || !(dt_ms > 0) || !(end_time_ms > 0))
       throw std::invalid_argument(
@@ -167,7 +168,10 @@ namespace solver::verification
     e_x[0] = e_y[1] = e_z[2] = 1;
     const fibers::FiberField fibers =
       make_uniform_fiber_field(triangulation, e_x, e_y, e_z);
-    MonodomainSolver solver(niederer_parameters(dt_ms), fibers);
+    ep::MonodomainParameters parameters = niederer_parameters(dt_ms);
+    if (conductivities)
+      parameters.myocardium = parameters.fast_layer = *conductivities;
+    MonodomainSolver solver(parameters, fibers);
     const double     setup_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
         .count();
@@ -178,8 +182,10 @@ namespace solver::verification
       solver.step();
 
     NiedererResult result;
-    result.dx = dx_mm;
-    result.dt = dt_ms;
+    result.dx             = dx_mm;
+    result.dt             = dt_ms;
+    result.conductivities = parameters.myocardium;
+    result.calibrated     = conductivities.has_value();
 
     std::vector<dealii::Point<3>> samples;
     for (const dealii::Point<3> &point : niederer_points())

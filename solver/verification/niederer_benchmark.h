@@ -10,6 +10,7 @@
 #include <deal.II/base/types.h>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace solver::verification
@@ -19,6 +20,9 @@ namespace solver::verification
   {
     double dx; ///< node spacing [mm]
     double dt; ///< time step [ms]
+    /// The conductivities used [mS/cm]; calibrated unless the benchmark's.
+    ep::Conductivities conductivities;
+    bool               calibrated = false;
     /// Activation times at P1..P9 [ms] (first crossing of 0 mV, linear in
     /// time); NaN where not reached by the end.
     std::array<double, 9> point_activation_times;
@@ -67,10 +71,13 @@ namespace solver::verification
    * @param[in] dt_ms time step [ms].
    * @param[in] end_time_ms the latest time simulated [ms].
    * @param[in] communicator the ranks that share the mesh.
+   * @param[in] conductivities instead of the benchmark's (a calibrated
+   *   row, solver/ep/conduction_velocity.h); unset: the benchmark's.
    */
   NiedererResult
-  run_niederer(double   dx_mm,
-               double   dt_ms,
-               double   end_time_ms,
-               MPI_Comm communicator);
+  run_niederer(double                                   dx_mm,
+               double                                   dt_ms,
+               double                                   end_time_ms,
+               MPI_Comm                                 communicator,
+               const std::optional<ep::Conductivities> &conductivities = {});
 } // namespace solver::verification

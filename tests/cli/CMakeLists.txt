@@ -24,14 +24,14 @@ endfunction()
 
 heartloop_cli_test(version EXIT 0 ARGS --version STDOUT "^heartloop [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 heartloop_cli_test(help EXIT 0 ARGS --help STDOUT "Exit codes: 0 success, 1 run failure, 2 bad input")
-foreach(command run params compare mesh fibers render ep niederer mechanics land2015 study movie replay)
+foreach(command run params compare mesh fibers render ep niederer mechanics land2015 study movie replay tune-cv)
   heartloop_cli_test(help_${command} EXIT 0 ARGS ${command} --help STDOUT "Usage:.*${command}")
 endforeach()
 # heartloop --help lists the commands (in app/main.cc's order) with one
 # line each, a short summary; no line of the list 100 characters or longer
 # (the paragraph is the command's own --help, above its options).
 set(listing "\nSubcommands:\n")
-foreach(command run params compare mesh fibers ep niederer land2015 render mechanics study movie replay)
+foreach(command run params compare mesh fibers ep niederer land2015 render mechanics study movie replay tune-cv)
   string(APPEND listing "  ${command} +[A-Z][^\n]*\n")
 endforeach()
 string(REPEAT "[^\n]" 97 long_line)
@@ -140,6 +140,36 @@ heartloop_cli_test(ep_negative_conductivity EXIT 2 ONE_LINE
   ARGS ep scenes/ep_biventricle.prm --out ${WORK}/ep_bad
        --set "electrophysiology/myocardium conductivity/longitudinal=-1"
   STDERR "--set: entry 'electrophysiology/myocardium conductivity/longitudinal'" ABSENT ${WORK}/ep_bad)
+# Conductivity calibration (electrophysiology/conduction velocity): bad
+# targets are refused before anything is written, an unreachable one names
+# its entry; tune-cv writes its table.
+heartloop_cli_test(ep_zero_target_velocity EXIT 2 ONE_LINE
+  ARGS ep scenes/ep_biventricle.prm --out ${WORK}/ep_zero_cv
+       --set "electrophysiology/conduction velocity/calibrate=true"
+       --set "electrophysiology/conduction velocity/targets=given"
+       --set "electrophysiology/conduction velocity/myocardium velocities=0, 0.4, 0.2"
+  STDERR "entry 'electrophysiology/conduction velocity/myocardium velocities'.*positive"
+  ABSENT ${WORK}/ep_zero_cv)
+heartloop_cli_test(ep_negative_target_velocity EXIT 2 ONE_LINE
+  ARGS ep scenes/ep_biventricle.prm --out ${WORK}/ep_negative_cv
+       --set "electrophysiology/conduction velocity/fast layer velocities=1, -0.5, 0.4"
+  STDERR "entry 'electrophysiology/conduction velocity/fast layer velocities'.*positive"
+  ABSENT ${WORK}/ep_negative_cv)
+heartloop_cli_test(ep_unreachable_target_velocity EXIT 2 ONE_LINE
+  ARGS ep scenes/ep_biventricle.prm --out ${WORK}/ep_unreachable_cv
+       --set "geometry/mesh size=10" --set "ep run/prepacing beats=0"
+       --set "electrophysiology/conduction velocity/calibrate=true"
+       --set "electrophysiology/conduction velocity/targets=given"
+       --set "electrophysiology/conduction velocity/myocardium velocities=30, 0.4, 0.2"
+       --set "ep run/cell cache folder=${WORK}/cv_cache"
+  STDERR "myocardium velocities.*cannot be reached at an EP element size"
+  ABSENT ${WORK}/ep_unreachable_cv)
+heartloop_cli_test(tune_cv_two_sizes EXIT 0
+  ARGS tune-cv scenes/ep_biventricle.prm --sizes 0.5,1 --out ${WORK}/tune_cv
+       --set "electrophysiology/conduction velocity/targets=given"
+       --set "ep run/cell cache folder=${WORK}/cv_cache"
+  STDOUT "[|] 0.5 [|].*[|] 1 [|]" PRESENT ${WORK}/tune_cv/cv_calibration.json)
+
 heartloop_cli_test(niederer_coarsest EXIT 0
   ARGS niederer scenes/niederer_slab.prm --dx 0.5 --dt 0.05 --out ${WORK}/niederer
   STDOUT "niederer.md\n$" PRESENT ${WORK}/niederer/niederer_diagonal.png)

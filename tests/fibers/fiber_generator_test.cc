@@ -168,6 +168,86 @@ namespace solver::fibers
       }
   }
 
+  /// xi_hat (paper Sec. 2.2.3, Appendix B): 1 on the LV, free wall and base
+  /// included, 0 on the RV free wall and base, decreasing across the septum
+  /// from the LV to the RV. The same for every method (D-RBM here).
+  TEST(FibersXiHat, OneOnTheLvZeroOnTheRvFreeWallMonotoneAcrossTheSeptum)
+  {
+    dealii::parallel::distributed::Triangulation<3> triangulation(
+      MPI_COMM_WORLD);
+    testing::create_coarse_mesh(triangulation);
+    const FiberField field =
+      FiberGenerator(triangulation,
+                     testing::default_fiber_parameters(Method::drbm))
+        .generate();
+    const auto             &dof_handler = *field.dof_handler;
+    const LaplaceSolver     nodes(dof_handler, 1e-10, 1000);
+    const dealii::IndexSet &owned = dof_handler.locally_owned_dofs();
+    const dealii::IndexSet  base  = nodes.boundary_dofs({id::base});
+    const auto gradient = nodes.project_to_nodes(field.xi_hat).gradient;
+
+    // Millimetres. The LV epicardium reaches x = -35, the RV's insertions
+    // x ~ -5; the RV free wall is all of x > 35 (the LV ends there).
+    // The septum at mid height: between the LV endocardium (x ~ 23) and the
+    // LV epicardium, which is the RV septal endocardium (x ~ 33).
+    struct Range
+    {
+      double        min = 1, max = 0;
+      unsigned long n = 0;
+      void
+      add(const double v)
+      {
+        min = std::min(min, v);
+        max = std::max(max, v);
+        ++n;
+      }
+      void
+      reduce()
+      {
+        min = dealii::Utilities::MPI::min(min, MPI_COMM_WORLD);
+        max = dealii::Utilities::MPI::max(max, MPI_COMM_WORLD);
+        n   = dealii::Utilities::MPI::sum(n, MPI_COMM_WORLD);
+      }
+    };
+    Range  lv_wall, lv_base, rv_wall, rv_base;
+    double steepest_rise   = -1e300; // of d xi_hat / dx in the septum [1/m]
+    unsigned long n_septum = 0;
+    for (const auto dof : owned)
+      {
+        const dealii::Point<3> x     = nodes.support_points().at(dof) / 1e-3;
+        const double           value = field.xi_hat[dof];
+        if (x[0] < -15)
+          (base.is_element(dof) ? lv_base : lv_wall).add(value);
+        if (x[0] > 45)
+          (base.is_element(dof) ? rv_base : rv_wall).add(value);
+        if (x[0] > 24 && x[0] < 33 && std::abs(x[1]) < 8 && x[2] < -10 &&
+            x[2] > -35)
+          {
+            steepest_rise = std::max(steepest_rise, gradient[0][dof]);
+            ++n_septum;
+          }
+      }
+    for (Range *range : {&lv_wall, &lv_base, &rv_wall, &rv_base})
+      range->reduce();
+    steepest_rise = dealii::Utilities::MPI::max(steepest_rise, MPI_COMM_WORLD);
+    n_septum      = dealii::Utilities::MPI::sum(n_septum, MPI_COMM_WORLD);
+    std::cout << "xi_hat: LV free wall [" << lv_wall.min << ", " << lv_wall.max
+              << "] over " << lv_wall.n << " nodes, LV base [" << lv_base.min
+              << ", " << lv_base.max << "], RV free wall [" << rv_wall.min
+              << ", " << rv_wall.max << "] over " << rv_wall.n
+              << " nodes, RV base [" << rv_base.min << ", " << rv_base.max
+              << "]; septum: d xi_hat/dx <= " << steepest_rise * 1e-3
+              << " /mm over " << n_septum << " nodes\n";
+    for (const Range *range : {&lv_wall, &lv_base, &rv_wall, &rv_base})
+      ASSERT_GT(range->n, 5u);
+    EXPECT_GE(lv_wall.min, 0.95);
+    EXPECT_GE(lv_base.min, 0.95);
+    EXPECT_LE(rv_wall.max, 0.05);
+    EXPECT_LE(rv_base.max, 0.05);
+    ASSERT_GT(n_septum, 3u);
+    EXPECT_LT(steepest_rise, 0.0); // decreasing from the LV to the RV
+  }
+
   INSTANTIATE_TEST_SUITE_P(FibersAllMethods,
                            Methods,
                            ::testing::Values(Method::rrbm,
