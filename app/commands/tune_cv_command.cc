@@ -38,6 +38,14 @@ namespace app
       return out;
     }
 
+    std::string
+    seconds(const double value)
+    {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.1f", value);
+      return text;
+    }
+
     std::array<double, 3>
     as_array(const solver::ep::Conductivities &s)
     {
@@ -155,7 +163,7 @@ namespace app
                   << triple(c.fast_layer_velocities) << " | " << c.strand_runs
                   << " | "
                   << (c.loaded_from_cache ? std::string("cached")
-                                          : std::to_string(c.wall_time))
+                                          : seconds(c.wall_time))
                   << " |\n";
             json.push_back(
               {{"element_size_mm", size},

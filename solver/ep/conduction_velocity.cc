@@ -64,7 +64,7 @@ namespace solver::ep
 
     // Bump when the strand, the iteration or the monodomain discretization
     // change: older caches then no longer match.
-    constexpr const char *calibration_version = "strand-q1-bdf2/1";
+    constexpr const char *calibration_version = "strand-q1-bdf2/2";
 
     /// Every input of a calibration, as text.
     std::string
@@ -310,28 +310,37 @@ namespace solver::ep
           double       s       = initial;
           double       v       = velocity(parameters, element_size, s);
           // A blocked front: 4 times sigma until it conducts.
-          while (!(v > 0) && s <= 100 * initial)
-            v = velocity(parameters, element_size, s *= 4);
+          const double cap = 100 * initial;
+          while (!(v > 0) && s < cap)
+            v = velocity(parameters, element_size, s = std::min(4 * s, cap));
           // Secant steps on log v(log sigma), started with the continuum's
           // v ~ sqrt(sigma) and kept inside the bracket found so far (near
           // block v grows faster than sqrt(sigma), and the plain update
           // sigma (v*/v)^2 oscillates).
           double lower = 0, upper = 0, s_previous = 0, v_previous = 0;
           for (unsigned iteration = 0;
-               iteration < 20 && std::abs(v - target) > 5e-3 * target &&
-               s <= 100 * initial;
+               iteration < 30 && std::abs(v - target) > 5e-3 * target;
                ++iteration)
             {
+              // A blocked front (v = 0) is below the target too.
               (v < target ? lower : upper) = s;
-              double exponent              = 0.5;
-              if (v_previous > 0 && s_previous != s)
-                exponent = std::clamp(std::log(v / v_previous) /
-                                        std::log(s / s_previous),
-                                      0.2,
-                                      2.0);
-              double next = s * std::pow(target / v, 1 / exponent);
+              double next                  = 4 * s;
+              if (v > 0)
+                {
+                  double exponent = 0.5;
+                  if (v_previous > 0 && s_previous != s)
+                    exponent = std::clamp(std::log(v / v_previous) /
+                                            std::log(s / s_previous),
+                                          0.2,
+                                          2.0);
+                  next = s * std::pow(target / v, 1 / exponent);
+                }
               if (lower > 0 && upper > 0 && !(next > lower && next < upper))
                 next = std::sqrt(lower * upper);
+              // At most 100 times the scene's sigma: beyond, unreachable.
+              if (s >= cap && v < target)
+                break;
+              next       = std::min(next, cap);
               s_previous = s;
               v_previous = v;
               s          = next;
