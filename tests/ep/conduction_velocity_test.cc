@@ -18,10 +18,15 @@ namespace
   using solver::ep::ConductionVelocityParameters;
   using solver::ep::MonodomainParameters;
 
+  /// A cache folder of the running test's own (the tests may run in
+  /// parallel processes).
   std::filesystem::path
   cache_folder()
   {
-    return std::filesystem::temp_directory_path() / "heartloop_cv_test";
+    return std::filesystem::temp_directory_path() /
+           ("heartloop_cv_test_" +
+            std::string(
+              ::testing::UnitTest::GetInstance()->current_test_info()->name()));
   }
 
   TEST(ConductionVelocity, StrandVelocityGrowsAsTheSquareRootOfSigma)
