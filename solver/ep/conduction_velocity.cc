@@ -146,6 +146,40 @@ namespace solver::ep
       c.strand_runs = j.at("strand_runs").get<unsigned>();
       return c;
     }
+    /// The text of @p file, read on rank 0 and broadcast ("" if none).
+    std::string
+    read_cache(const std::filesystem::path &file, const MPI_Comm comm)
+    {
+      std::string text;
+      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0 &&
+          std::filesystem::exists(file))
+        {
+          std::ifstream in(file);
+          text.assign(std::istreambuf_iterator<char>(in), {});
+        }
+      return dealii::Utilities::MPI::broadcast(comm, text, 0);
+    }
+
+    /// Writes @p text to @p file on rank 0; an unwritable cache costs the
+    /// next run the computation, nothing else.
+    void
+    write_cache(const std::filesystem::path &file,
+                const std::string           &text,
+                const MPI_Comm               comm)
+    {
+      if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+        return;
+      std::error_code error;
+      std::filesystem::create_directories(file.parent_path(), error);
+      if (!error)
+        try
+          {
+            io::AtomicFile::write(file, text);
+          }
+        catch (const std::exception &)
+          {
+          }
+    }
   } // namespace
 
   double
@@ -237,7 +271,6 @@ namespace solver::ep
   {
     const auto start                       = std::chrono::steady_clock::now();
     const ConductionVelocityParameters &cv = parameters.conduction_velocity;
-    const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
 
     ConductivityCalibration result;
     result.element_size = element_size;
@@ -247,13 +280,7 @@ namespace solver::ep
        io::cache_key(canonical_inputs(parameters, element_size)) + ".json");
 
     // Rank 0 reads the cache; every rank learns whether it did.
-    std::string cached;
-    if (root && std::filesystem::exists(result.cache_file))
-      {
-        std::ifstream in(result.cache_file);
-        cached.assign(std::istreambuf_iterator<char>(in), {});
-      }
-    cached = dealii::Utilities::MPI::broadcast(comm, cached, 0);
+    const std::string cached = read_cache(result.cache_file, comm);
     if (!cached.empty())
       try
         {
@@ -288,13 +315,43 @@ namespace solver::ep
       }
     else
       {
+        // The same for every element size: cached on their own.
         MonodomainParameters converged = parameters;
         converged.time_step            = converged_time_step;
-        for (unsigned region = 0; region < 2; ++region)
-          for (unsigned k = 0; k < 3; ++k)
-            (*targets[region])[k] = velocity(converged,
-                                             converged_element_size,
-                                             as_array(*scene[region])[k]);
+        const std::filesystem::path targets_file =
+          cache_folder /
+          ("converged_velocities_" +
+           io::cache_key(canonical_inputs(converged, converged_element_size)) +
+           ".json");
+        bool              known = false;
+        const std::string text  = read_cache(targets_file, comm);
+        if (!text.empty())
+          try
+            {
+              const nlohmann::json j    = nlohmann::json::parse(text);
+              result.myocardium_targets = j.at("myocardium").get<Velocities>();
+              result.fast_layer_targets = j.at("fast_layer").get<Velocities>();
+              known                     = true;
+            }
+          catch (const std::exception &)
+            {
+              // A damaged cache is computed again (and replaced).
+            }
+        if (!known)
+          {
+            for (unsigned region = 0; region < 2; ++region)
+              for (unsigned k = 0; k < 3; ++k)
+                (*targets[region])[k] = velocity(converged,
+                                                 converged_element_size,
+                                                 as_array(*scene[region])[k]);
+            write_cache(
+              targets_file,
+              nlohmann::json{{"myocardium", result.myocardium_targets},
+                             {"fast_layer", result.fast_layer_targets}}
+                  .dump(2) +
+                "\n",
+              comm);
+          }
       }
 
     // sigma <- sigma (v*/v)^2, from the scene's sigma.
@@ -370,21 +427,7 @@ namespace solver::ep
     result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
         .count();
-    if (root)
-      {
-        std::error_code error;
-        std::filesystem::create_directories(cache_folder, error);
-        if (!error)
-          try
-            {
-              io::AtomicFile::write(result.cache_file,
-                                    to_json(result).dump(2) + "\n");
-            }
-          catch (const std::exception &)
-            {
-              // An unwritable cache costs the next run the calibration.
-            }
-      }
+    write_cache(result.cache_file, to_json(result).dump(2) + "\n", comm);
     return result;
   }
 } // namespace solver::ep
