@@ -269,6 +269,7 @@ namespace app
                  solver::core::millimetre_per_metre * layer.thickness[k]}};
             report["fast_layer"]["endocardial_faces"] = layer.endocardial_faces;
             report["fast_layer"]["covered_faces"]     = layer.covered_faces;
+            report["fast_layer"]["cells"]             = layer.cells;
             report["mean_cg_iterations"] = solver->average_n_iterations();
             report["wall_seconds"]       = seconds;
             solver::io::AtomicFile::write(out / "ep_report.json",

@@ -1,89 +1,129 @@
-// The fast endocardial layer at the nodes.
+// The fast endocardial layer as a volume fraction per cell.
 #include "solver/ep/fast_layer.h"
 
 #include "solver/geometry/boundary_ids.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace solver::ep
 {
+  double
+  sublevel_fraction(const std::array<double, 8> &vertex_values,
+                    const double                 threshold)
+  {
+    const auto [low, high] =
+      std::minmax_element(vertex_values.begin(), vertex_values.end());
+    if (*high <= threshold)
+      return 1;
+    if (*low > threshold)
+      return 0;
+    // Lines along the direction in which the function changes most (bit
+    // `along` of the vertex index), where the sublevel set is exact; the
+    // other two are integrated.
+    std::array<double, 3> change{{0, 0, 0}};
+    for (unsigned d = 0; d < 3; ++d)
+      for (unsigned v = 0; v < 8; ++v)
+        if (!(v & (1u << d)))
+          change[d] +=
+            std::abs(vertex_values[v | (1u << d)] - vertex_values[v]);
+    const unsigned along =
+      std::max_element(change.begin(), change.end()) - change.begin();
+    const unsigned across_1 = (along + 1) % 3, across_2 = (along + 2) % 3;
+    const auto     value =
+      [&](const unsigned a, const unsigned b, const unsigned c) {
+        return vertex_values[(a << along) | (b << across_1) | (c << across_2)];
+      };
+
+    static const dealii::QGauss<1> gauss(8);
+    double                         fraction = 0;
+    for (unsigned j = 0; j < gauss.size(); ++j)
+      for (unsigned k = 0; k < gauss.size(); ++k)
+        {
+          const double y = gauss.point(j)[0], z = gauss.point(k)[0];
+          const auto   bilinear = [&](const unsigned a) {
+            return (1 - y) * (1 - z) * value(a, 0, 0) +
+                   y * (1 - z) * value(a, 1, 0) + (1 - y) * z * value(a, 0, 1) +
+                   y * z * value(a, 1, 1);
+          };
+          const double at_0 = bilinear(0), at_1 = bilinear(1);
+          double       length;
+          if (at_1 == at_0)
+            length = at_0 <= threshold ? 1 : 0;
+          else
+            {
+              const double s =
+                std::clamp((threshold - at_0) / (at_1 - at_0), 0.0, 1.0);
+              length = at_1 > at_0 ? s : 1 - s;
+            }
+          fraction += gauss.weight(j) * gauss.weight(k) * length;
+        }
+    return fraction;
+  }
+
   FastLayer::FastLayer(const fibers::FiberField &fibers, const double threshold)
       : fibers_(fibers)
   {
-    const dealii::DoFHandler<3> &dofs  = *fibers.dof_handler;
-    const dealii::IndexSet      &owned = dofs.locally_owned_dofs();
-    dealii::IndexSet             relevant;
-    dealii::DoFTools::extract_locally_relevant_dofs(dofs, relevant);
-    const MPI_Comm communicator = dofs.get_communicator();
-    Vector         values(owned, communicator);
-    for (const auto dof : owned)
-      values[dof] = fibers.phi_fast[dof] <= threshold ? 1.0 : 0.0;
-    values.compress(dealii::VectorOperation::insert);
-    indicator_.reinit(owned, relevant, communicator);
-    indicator_ = values;
+    const dealii::DoFHandler<3> &dofs = *fibers.dof_handler;
+    AssertThrow(dofs.get_fe().n_dofs_per_cell() == 8,
+                dealii::ExcMessage("FastLayer needs phi_fast on Q1 hexahedra"));
+    fraction_.assign(dofs.get_triangulation().n_active_cells(), 0.0);
+    std::vector<dealii::types::global_dof_index> cell_dofs(8);
+    std::array<double, 8>                        phi;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          // FE_Q(1) numbers its dofs as the vertices, lexicographically.
+          cell->get_dof_indices(cell_dofs);
+          for (unsigned v = 0; v < 8; ++v)
+            phi[v] = fibers.phi_fast[cell_dofs[v]];
+          fraction_[cell->active_cell_index()] =
+            sublevel_fraction(phi, threshold);
+        }
   }
 
   FastLayer::Extent
   FastLayer::extent() const
   {
-    namespace id                      = geometry::boundary_id;
     const dealii::DoFHandler<3> &dofs = *fibers_.dof_handler;
-    const dealii::QGauss<3>      quadrature(2);
     const dealii::QGauss<2>      face_quadrature(2);
-    dealii::FEValues<3>          values(dealii::StaticMappingQ1<3>::mapping,
-                               dofs.get_fe(),
-                               quadrature,
-                               dealii::update_values |
-                                 dealii::update_JxW_values);
     dealii::FEFaceValues<3> face_values(dealii::StaticMappingQ1<3>::mapping,
                                         dofs.get_fe(),
                                         face_quadrature,
                                         dealii::update_JxW_values);
-    std::vector<double>     chi(quadrature.size());
     std::vector<dealii::types::global_dof_index> cell_dofs(
       dofs.get_fe().n_dofs_per_cell());
-    std::vector<dealii::types::global_dof_index> face_dofs(
-      dofs.get_fe().n_dofs_per_face());
 
     Extent extent;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
+          const double theta = fraction_[cell->active_cell_index()];
           cell->get_dof_indices(cell_dofs);
           double xi_hat = 0;
           for (const auto dof : cell_dofs)
             xi_hat += fibers_.xi_hat[dof] / cell_dofs.size();
           const unsigned k = xi_hat >= 0.5 ? 0 : 1;
-          values.reinit(cell);
-          values.get_function_values(indicator_, chi);
-          for (unsigned q = 0; q < quadrature.size(); ++q)
-            extent.volume[k] += chi[q] * values.JxW(q);
+          extent.volume[k] += theta * cell->measure();
+          extent.cells += theta > 0 ? 1 : 0;
           for (const unsigned f : cell->face_indices())
             {
               if (!cell->at_boundary(f))
                 continue;
-              const auto boundary = cell->face(f)->boundary_id();
-              const int  ventricle =
-                boundary == id::lv_endocardium ? 0
-                 : boundary == id::rv_endocardium_free_wall ||
-                    boundary == id::rv_endocardium_septum
-                   ? 1
-                   : -1;
+              const int ventricle =
+                geometry::endocardium_ventricle(cell->face(f)->boundary_id());
               if (ventricle < 0)
                 continue;
               face_values.reinit(cell, f);
               for (unsigned q = 0; q < face_quadrature.size(); ++q)
                 extent.endocardial_area[ventricle] += face_values.JxW(q);
-              cell->face(f)->get_dof_indices(face_dofs);
-              bool covered = true;
-              for (const auto dof : face_dofs)
-                covered = covered && indicator_[dof] == 1.0;
               ++extent.endocardial_faces;
-              extent.covered_faces += covered ? 1 : 0;
+              extent.covered_faces += theta > 0 ? 1 : 0;
             }
         }
     const MPI_Comm communicator = dofs.get_communicator();
@@ -97,10 +137,9 @@ namespace solver::ep
                                 ? extent.volume[k] / extent.endocardial_area[k]
                                 : 0;
       }
-    extent.endocardial_faces =
-      dealii::Utilities::MPI::sum(extent.endocardial_faces, communicator);
-    extent.covered_faces =
-      dealii::Utilities::MPI::sum(extent.covered_faces, communicator);
+    for (unsigned long *count :
+         {&extent.endocardial_faces, &extent.covered_faces, &extent.cells})
+      *count = dealii::Utilities::MPI::sum(*count, communicator);
     return extent;
   }
 } // namespace solver::ep

@@ -417,7 +417,6 @@ namespace solver::ep
     for (auto &direction : directions)
       for (auto &component : direction)
         component.resize(n_q);
-    std::vector<double>               fast(n_q); // chi_h of FastLayer
     std::vector<dealii::Tensor<2, 3>> F(n_q,
                                         dealii::unit_symmetric_tensor<3>());
 
@@ -444,7 +443,7 @@ namespace solver::ep
           for (unsigned k = 0; k < 3; ++k)
             for (unsigned d = 0; d < 3; ++d)
               fe_values.get_function_values((*fields[k])[d], directions[k][d]);
-          fe_values.get_function_values(fast_layer_.indicator(), fast);
+          const double theta = fast_layer_.fraction(cell->active_cell_index());
           if (deformation_)
             deformation_(fe_values, F);
 
@@ -454,11 +453,12 @@ namespace solver::ep
             {
               // Paper Sec. 2.2.1: D from the renormalized Q1 interpolants of
               // the nodal directions, pushed forward by F, then pulled back.
-              // sigma_k(phi_fast) with the layer at the nodes (FastLayer).
+              // sigma_k(phi_fast), the layer averaged over the cell
+              // (FastLayer).
               std::array<double, 3> sigma;
               for (unsigned k = 0; k < 3; ++k)
                 sigma[k] =
-                  sigma_myo[k] + fast[q] * (sigma_fast[k] - sigma_myo[k]);
+                  sigma_myo[k] + theta * (sigma_fast[k] - sigma_myo[k]);
               dealii::Tensor<2, 3> D;
               for (unsigned k = 0; k < 3; ++k)
                 {

@@ -45,8 +45,8 @@ namespace solver::ep
    *          {\|\mathbf F\mathbf a_k\|^2}, \f]
    * \f$\mathbf a_k=\mathbf f_0,\mathbf s_0,\mathbf n_0\f$, with
    * \f$\sigma_k=\sigma_{k,fast}\f$ where \f$\phi_{fast}\le\epsilon\f$ and
-   * \f$\sigma_{k,myo}\f$ elsewhere (the layer taken at the nodes and
-   * interpolated, FastLayer), homogeneous Neumann conditions (eq.
+   * \f$\sigma_{k,myo}\f$ elsewhere (the layer averaged over the cells that
+   * hold it, FastLayer), homogeneous Neumann conditions (eq.
    * (EP3)), and the TTP06 cell (eq. (EP2)) at every node.
    *
    * Scheme (paper Sec. 3.1, \f$(\mathscr E_{IMEX})\f$): BDF2 (BDF1 for the

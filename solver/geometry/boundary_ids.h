@@ -20,6 +20,18 @@ namespace solver::geometry
     constexpr unsigned                   n_ids                 = 5;
   } // namespace boundary_id
 
+  /// The ventricle whose endocardium a boundary id is: 0 LV, 1 RV (free
+  /// wall or septal side), -1 not an endocardium.
+  constexpr int
+  endocardium_ventricle(const dealii::types::boundary_id id)
+  {
+    return id == boundary_id::lv_endocardium ? 0
+           : id == boundary_id::rv_endocardium_free_wall ||
+               id == boundary_id::rv_endocardium_septum
+             ? 1
+             : -1;
+  }
+
   /// Name of a boundary id, as in VTU files and messages.
   std::string_view
   boundary_name(dealii::types::boundary_id id);
