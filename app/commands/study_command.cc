@@ -169,7 +169,7 @@ namespace app
       if (json.contains("tissue"))
         {
           row["LFS"] = json["tissue"].value("LFS_percent", none);
-          row["WT"]  = json["tissue"].value("WT_percent", none);
+          row["WT"]  = json["tissue"].value("WT_paper_percent", none);
         }
       return row;
     }

@@ -6,6 +6,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <sstream>
@@ -81,7 +82,8 @@ namespace app
             {"wall_thickness_mm",
              {wall[begin].wall_thickness, wall[end_systole].wall_thickness}},
             {"LFS_percent", change.lfs_percent},
-            {"WT_percent", change.wt_percent},
+            {"WT_paper_percent", change.wt_paper_percent},
+            {"WT_clinical_percent", change.wt_clinical_percent},
             {"total_activation_time_ms", activation.first},
             {"activated_fraction", activation.second},
             {"stress", stress}};
@@ -139,7 +141,16 @@ namespace app
         {"P_LV", "mmHg", "119 ± 13", 117, value("LV", "peak_pressure_mmHg")},
         {"P_RV", "mmHg", "35 ± 11", 35, value("RV", "peak_pressure_mmHg")},
         {"LFS", "%", "13-21", 21, tissue["LFS_percent"].get<double>()},
-        {"WT", "%", "18-100", 41, tissue["WT_percent"].get<double>()}};
+        {"WT, paper's (T - T0)/T",
+         "%",
+         "-",
+         41,
+         tissue["WT_paper_percent"].get<double>()},
+        {"WT, clinical (T - T0)/T0",
+         "%",
+         "18-100",
+         std::nan(""),
+         tissue["WT_clinical_percent"].get<double>()}};
 
     std::ostringstream md;
     md << "# Coupled 3D-0D run: " << biomarkers["scene"].get<std::string>()
@@ -149,8 +160,10 @@ namespace app
                                             : "run (no complete heartbeat)")
        << " beside the paper's Table 1 (Piersanti et al. 2022: literature "
           "values and their baseline simulation). EDV/ESV are the extreme "
-          "volumes of the beat; LFS = (L0 - L)/L0 and WT = (T - T0)/T with "
-          "L, T at end systole (the LV volume's minimum, t = "
+          "volumes of the beat; LFS = (L0 - L)/L0 and the wall thickening "
+          "as the paper prints it, (T - T0)/T, and as its literature range "
+          "is defined, (T - T0)/T0, with L, T at end systole (the LV "
+          "volume's minimum, the end of ejection: the paper's 0.35 s; t = "
        << tissue["end_systole_s"].get<double>() << " s).\n\n"
        << "| biomarker | unit | literature | paper | this run |\n"
        << "|---|---|---|---|---|\n";
@@ -159,7 +172,12 @@ namespace app
         char ours[32];
         std::snprintf(ours, sizeof ours, "%.1f", row.ours);
         md << "| " << row.name << " | " << row.unit << " | " << row.literature
-           << " | " << row.paper << " | " << ours << " |\n";
+           << " | ";
+        if (std::isnan(row.paper))
+          md << "-";
+        else
+          md << row.paper;
+        md << " | " << ours << " |\n";
       }
     char activation[128];
     std::snprintf(activation,

@@ -221,6 +221,7 @@ namespace solver::analysis
     const WallSample &a = samples.at(start), &b = samples.at(end);
     return {100 * (a.apico_basal_length - b.apico_basal_length) /
               a.apico_basal_length,
-            100 * (b.wall_thickness - a.wall_thickness) / b.wall_thickness};
+            100 * (b.wall_thickness - a.wall_thickness) / b.wall_thickness,
+            100 * (b.wall_thickness - a.wall_thickness) / a.wall_thickness};
   }
 } // namespace solver::analysis

@@ -51,12 +51,16 @@ namespace solver::analysis
     double                            lv_axis_x_ = 0;
   };
 
-  /// LFS = (L_0 - L) / L_0 and WT = (T - T_0) / T (paper Sec. 4.2, as
-  /// printed: WT divides by the end-systolic T) [%], from the samples at the
-  /// start of the beat (index @p start) and at end systole (@p end).
+  /// LFS = (L_0 - L) / L_0 and the wall thickening in both definitions
+  /// [%], from the samples at the start of the beat (index @p start) and at
+  /// end systole (@p end). The paper (Sec. 4.2) prints WT = (T - T_0) / T,
+  /// dividing by the end-systolic T, while the literature range it quotes
+  /// (18-100 %, Sechtem et al. 1987) is for the clinical (T - T_0) / T_0.
   struct ShorteningAndThickening
   {
-    double lfs_percent, wt_percent;
+    double lfs_percent;
+    double wt_paper_percent;    ///< (T - T_0) / T, as the paper prints it
+    double wt_clinical_percent; ///< (T - T_0) / T_0
   };
   ShorteningAndThickening
   shortening_and_thickening(const std::vector<WallSample> &samples,

@@ -27,7 +27,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -57,6 +59,26 @@ namespace
     scene.override_entry("circulation/initial state/V_RV=86");
     parameters.parse(scene);
     return parameters;
+  }
+
+  TEST(WallMotion, ShorteningAndBothDefinitionsOfTheWallThickening)
+  {
+    // L 80 -> 64 mm, T 10 -> 15 mm: LFS 20 %, WT 5/15 as the paper prints
+    // it and 5/10 clinically.
+    std::vector<solver::analysis::WallSample> samples(3);
+    samples[0].apico_basal_length = 80;
+    samples[0].wall_thickness     = 10;
+    samples[1].apico_basal_length = 70;
+    samples[1].wall_thickness     = 12;
+    samples[2].apico_basal_length = 64;
+    samples[2].wall_thickness     = 15;
+    const auto change =
+      solver::analysis::shortening_and_thickening(samples, 0, 2);
+    EXPECT_DOUBLE_EQ(change.lfs_percent, 20);
+    EXPECT_DOUBLE_EQ(change.wt_paper_percent, 100.0 / 3);
+    EXPECT_DOUBLE_EQ(change.wt_clinical_percent, 50);
+    EXPECT_THROW(solver::analysis::shortening_and_thickening(samples, 0, 3),
+                 std::out_of_range);
   }
 
   TEST(Electromechanics, ShortCoupledRunMeetsConstraintsAndConservesBlood)
