@@ -157,7 +157,7 @@ heartloop_unit_test(io_tests
 
 # Saved states and run folders written and read back (app/outputs).
 heartloop_unit_test(outputs_tests DEALII ON
-  SOURCES outputs/saved_state_test.cc
+  SOURCES outputs/saved_state_test.cc outputs/report_test.cc
   LIBRARIES heartloop_app_outputs)
 
 # The replay's script and event parsing (app/replay); no OpenGL context.

@@ -112,6 +112,35 @@ namespace app
     out.commit();
   }
 
+  std::string
+  periodicity_line(const nlohmann::ordered_json &biomarkers)
+  {
+    const unsigned beats = biomarkers.value("completed_beats", 0u);
+    if (!biomarkers.contains("beat_to_beat_relative_change"))
+      return beats == 1
+               ? "Periodicity: one complete beat, the first after the "
+                 "inflation: not yet a periodic state (run at least two "
+                 "beats, or the limit-cycle procedure)."
+               : "Periodicity: no complete beat.";
+    const auto &change = biomarkers["beat_to_beat_relative_change"];
+    char        line[256];
+    std::snprintf(line,
+                  sizeof line,
+                  "Periodicity: beat %u against beat %u, relative change of "
+                  "EDV / ESV: LV %.2f %% / %.2f %%, RV %.2f %% / %.2f %% "
+                  "(limit cycle, every change below 0.1 %%: %s).",
+                  beats,
+                  beats - 1,
+                  100 * change["LV"]["EDV"].get<double>(),
+                  100 * change["LV"]["ESV"].get<double>(),
+                  100 * change["RV"]["EDV"].get<double>(),
+                  100 * change["RV"]["ESV"].get<double>(),
+                  biomarkers.value("limit_cycle_reached", false)
+                    ? "reached"
+                    : "not reached");
+    return line;
+  }
+
   void
   write_report(const nlohmann::ordered_json &biomarkers,
                const fs::path               &folder,
@@ -185,6 +214,7 @@ namespace app
                   "%.0f ms (paper: 120 ms), %.1f %% of the EP nodes activated",
                   tissue["total_activation_time_ms"].get<double>(),
                   100 * tissue["activated_fraction"].get<double>());
+    md << "\n" << periodicity_line(biomarkers) << "\n";
     md << "\nTotal activation time: " << activation << ".\n\n"
        << "Peak mean / min / max axial stress over the beat [kPa]:\n\n"
        << "| | peak mean | min | max |\n|---|---|---|---|\n";

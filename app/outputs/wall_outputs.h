@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace app
@@ -40,6 +41,13 @@ namespace app
   write_wall_csv(const solver::circulation::CirculationTrace &trace,
                  const WallTrace                             &wall,
                  const std::filesystem::path                 &file);
+
+  /// The sentence of report.md that says whether the reported beat is
+  /// periodic: the beat-to-beat change of EDV and ESV of the last two beats
+  /// (biomarkers.json's beat_to_beat_relative_change), or that there is one
+  /// beat or none.
+  std::string
+  periodicity_line(const nlohmann::ordered_json &biomarkers);
 
   /// report.md: the paper's Table 1 (literature and the paper's simulation)
   /// beside this run's values, links to the plots and, with
