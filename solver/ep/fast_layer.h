@@ -19,17 +19,17 @@ namespace solver::ep
    * eq. for sigma_k(phi_fast), Sec. 2.2.1).
    *
    * Why: phi_fast is the transmural distance (0 on both endocardia, 1 on
-   * the epicardium), so phi_fast <= 0.01 is a layer of 1 % of the wall,
-   * 0.1 mm in a 10 mm LV wall, far thinner than any affordable element.
-   * Tested at the Gauss points it vanishes (the first point of a Q1 cell of
-   * size h lies 0.21 h inside); tested at the nodes it becomes one element
-   * thick and its conductance grows with h. Averaged over the cells it keeps
-   * on every mesh the paper's thickness (epsilon times the wall) and the
-   * current it carries along the endocardium (its sheet conductance
-   * (sigma_fast - sigma_myo) epsilon W): the parallel average is exact for
-   * conduction along the layer, which is its role; across it (the series,
-   * harmonic average) the difference is of order theta and does not delay
-   * the front, which crosses the layer in a fraction of a millisecond.
+   * the epicardium), so phi_fast <= 0.01 is a layer of about 1 % of the
+   * wall (epsilon / |grad phi_fast|, 0.05 mm in the default LV), far thinner
+   * than any affordable element. Tested at the Gauss points it vanishes
+   * (the first point of a Q1 cell of size h lies 0.21 h inside); tested at
+   * the nodes it becomes one element thick and its conductance grows with
+   * h. Averaged over the cells it keeps on every mesh the paper's thickness
+   * and the current it carries along the endocardium (its sheet conductance,
+   * (sigma_fast - sigma_myo) times that thickness): the parallel average is
+   * exact for conduction along the layer, which is its role; across it the
+   * series (harmonic) average would apply, in a direction the front crosses
+   * in a fraction of a millisecond.
    */
   class FastLayer
   {
