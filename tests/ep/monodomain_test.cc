@@ -105,12 +105,15 @@ namespace
           const std::vector<unsigned>                 &n_cells,
           const CosineMode                            &mode,
           const unsigned                               n_steps,
-          const MonodomainSolver::DeformationGradient &F = {})
+          const MonodomainSolver::DeformationGradient &F = {},
+          const bool all_in_fast_layer                   = false)
   {
     Triangulation triangulation(MPI_COMM_WORLD);
     make_box(triangulation, n_cells);
-    const auto fibers =
+    auto fibers =
       make_uniform_fiber_field(triangulation, axis(0), axis(1), axis(2));
+    if (all_in_fast_layer)
+      fibers.phi_fast = 0; // phi_fast <= epsilon everywhere: theta_K = 1
     MonodomainSolver solver(parameters, fibers);
     if (F)
       solver.set_deformation(F);
@@ -122,6 +125,17 @@ namespace
     for (const auto dof : solver.dof_handler().locally_owned_dofs())
       values.push_back(u[dof]);
     return values;
+  }
+
+  /// The index of the entry of largest magnitude of a non-empty @p u.
+  unsigned
+  largest_entry(const std::vector<double> &u)
+  {
+    unsigned i = 0;
+    for (unsigned j = 1; j < u.size(); ++j)
+      if (std::abs(u[j]) > std::abs(u[i]))
+        i = j;
+    return i;
   }
 
   /// Max over all ranks of |a - s b|.
@@ -159,6 +173,38 @@ TEST(MonodomainDiffusion, CosineModeDecaysAtTheAnalyticRate)
   const double decay = std::exp(-lambda * end_time);
   EXPECT_LT(max_difference(u_final, u_initial, decay), 5e-3);
   EXPECT_GT(max_difference(u_final, u_initial, decay), 1e-5); // not trivial
+}
+
+TEST(MonodomainDiffusion, FastLayerCarriesTheFastConductivities)
+{
+  // Arrange: the x mode with sigma_fast = 4 sigma_myo, once outside the
+  // layer (theta_K = 0) and once inside it everywhere (theta_K = 1).
+  const double         tau = 0.01, end_time = 1; // [ms]
+  MonodomainParameters parameters = diffusion_parameters(tau);
+  parameters.fast_layer           = {4 * parameters.myocardium.longitudinal,
+                                     4 * parameters.myocardium.transversal,
+                                     4 * parameters.myocardium.normal};
+  const CosineMode mode(1, 0);
+  const auto       n_steps = static_cast<unsigned>(std::lround(end_time / tau));
+
+  // Act.
+  const std::vector<double> u_initial =
+    diffuse(parameters, {16, 1, 1}, mode, 0);
+  const std::vector<double> u_myocardium =
+    diffuse(parameters, {16, 1, 1}, mode, n_steps);
+  const std::vector<double> u_layer =
+    diffuse(parameters, {16, 1, 1}, mode, n_steps, {}, true);
+
+  // Assert: sigma_k = sigma_myo + theta (sigma_fast - sigma_myo), so the
+  // mode decays 4 times faster in the layer.
+  if (!u_initial.empty())
+    {
+      const unsigned i = largest_entry(u_initial);
+      const double   rate_myocardium =
+        -std::log(u_myocardium[i] / u_initial[i]) / end_time;
+      const double rate_layer = -std::log(u_layer[i] / u_initial[i]) / end_time;
+      EXPECT_NEAR(rate_layer / rate_myocardium, 4, 1e-2);
+    }
 }
 
 TEST(MonodomainDiffusion, BdfTwoIsSecondOrderInTime)
@@ -212,12 +258,9 @@ TEST(MonodomainDiffusion, StretchSlowsDiffusionAsTheSquareOfTheStretch)
   const double lambda = decay_rate(parameters, mode.k_x, 0);
   if (!u_initial.empty())
     {
-      unsigned i = 0;
-      for (unsigned j = 1; j < u_initial.size(); ++j)
-        if (std::abs(u_initial[j]) > std::abs(u_initial[i]))
-          i = j;
-      const double rate_rest = -std::log(u_rest[i] / u_initial[i]) / end_time;
-      const double rate_stretched =
+      const unsigned i         = largest_entry(u_initial);
+      const double   rate_rest = -std::log(u_rest[i] / u_initial[i]) / end_time;
+      const double   rate_stretched =
         -std::log(u_stretched[i] / u_initial[i]) / end_time;
       EXPECT_NEAR(rate_rest / lambda, 1, 0.01);
       EXPECT_NEAR(rate_stretched * a * a / rate_rest, 1, 1e-3);
