@@ -92,8 +92,9 @@ heartloop_setup_dealii_target(heartloop_core)
 target_link_libraries(heartloop_core heartloop_io nlohmann_json::nlohmann_json)
 
 # Shared numerics: Newton's method, AMG set-ups, preconditioner reuse, load
-# continuation.
-add_library(heartloop_numerics STATIC solver/numerics/amg.cc solver/numerics/newton_solver.cc)
+# continuation, Anderson acceleration.
+add_library(heartloop_numerics STATIC solver/numerics/amg.cc solver/numerics/anderson_acceleration.cc
+            solver/numerics/newton_solver.cc)
 heartloop_setup_dealii_target(heartloop_numerics)
 
 add_library(heartloop_circulation STATIC

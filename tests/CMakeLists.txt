@@ -35,7 +35,7 @@ heartloop_unit_test(circulation_tests DEALII ON
   LIBRARIES heartloop_circulation heartloop_analysis)
 
 heartloop_unit_test(numerics_tests DEALII ON
-  SOURCES numerics/newton_solver_test.cc
+  SOURCES numerics/newton_solver_test.cc numerics/anderson_acceleration_test.cc
   LIBRARIES heartloop_numerics)
 
 heartloop_unit_test(core_tests DEALII ON
@@ -137,6 +137,16 @@ add_test(NAME electromechanics.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:electromechanics_tests>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(electromechanics.two_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# The sawtooth test: 40 coupled steps of the demo, on two ranks only.
+add_executable(sawtooth_tests coupling/sawtooth_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/support/mpi_test_main.cc)
+heartloop_setup_dealii_target(sawtooth_tests)
+target_link_libraries(sawtooth_tests heartloop_coupling heartloop_analysis heartloop_app_scene GTest::gtest)
+add_test(NAME coupling.sawtooth_two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:sawtooth_tests>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(coupling.sawtooth_two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Land 2015 Problem 1 on a coarse Q2 beam (regression band, scenes); the

@@ -39,8 +39,9 @@ namespace app
     const unsigned n_beats =
       static_cast<unsigned>((trace.size() - 1) / n_per_beat);
 
-    std::vector<VentricleBiomarkers> lv, rv;
-    nlohmann::ordered_json           per_beat = nlohmann::ordered_json::array();
+    std::vector<VentricleBiomarkers>    lv, rv;
+    std::vector<nlohmann::ordered_json> alternation;
+    nlohmann::ordered_json per_beat = nlohmann::ordered_json::array();
     for (unsigned beat = 0; beat < n_beats; ++beat)
       {
         const std::size_t   begin = std::size_t(beat) * n_per_beat;
@@ -55,9 +56,27 @@ namespace app
           trace.component(CirculationState::V_LV, begin, end), p_lv));
         rv.push_back(solver::analysis::measure_beat(
           trace.component(CirculationState::V_RV, begin, end), p_rv));
+        // The sawtooth: alternation of p in ejection and in filling.
+        std::vector<bool> mitral, aortic, tricuspid, pulmonary;
+        for (std::size_t k = begin; k < end; ++k)
+          {
+            mitral.push_back(trace.flows[k].Q_MV > 0);
+            aortic.push_back(trace.flows[k].Q_AV > 0);
+            tricuspid.push_back(trace.flows[k].Q_TV > 0);
+            pulmonary.push_back(trace.flows[k].Q_PV > 0);
+          }
+        using solver::analysis::pressure_alternation;
+        alternation.push_back(
+          {{"LV",
+            {{"ejection", pressure_alternation(p_lv, aortic)},
+             {"filling", pressure_alternation(p_lv, mitral)}}},
+           {"RV",
+            {{"ejection", pressure_alternation(p_rv, pulmonary)},
+             {"filling", pressure_alternation(p_rv, tricuspid)}}}});
         per_beat.push_back({{"beat", beat + 1},
                             {"LV", to_json(lv.back())},
-                            {"RV", to_json(rv.back())}});
+                            {"RV", to_json(rv.back())},
+                            {"pressure_alternation_mmHg", alternation.back()}});
       }
 
     nlohmann::ordered_json json;
@@ -66,7 +85,8 @@ namespace app
     json["completed_beats"]    = n_beats;
     if (n_beats > 0)
       json["last_beat"] = {{"LV", to_json(lv.back())},
-                           {"RV", to_json(rv.back())}};
+                           {"RV", to_json(rv.back())},
+                           {"pressure_alternation_mmHg", alternation.back()}};
     if (n_beats > 1)
       {
         const auto change = [](const VentricleBiomarkers &a,

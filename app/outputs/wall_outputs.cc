@@ -215,6 +215,22 @@ namespace app
                   tissue["total_activation_time_ms"].get<double>(),
                   100 * tissue["activated_fraction"].get<double>());
     md << "\n" << periodicity_line(biomarkers) << "\n";
+    if (biomarkers.contains("last_beat"))
+      {
+        // The sawtooth of a lagging coupling (docs/coupling.md).
+        const auto &a = biomarkers["last_beat"]["pressure_alternation_mmHg"];
+        char        line[256];
+        std::snprintf(line,
+                      sizeof line,
+                      "\nStep-to-step alternation of the pressures [mmHg]: "
+                      "p_LV %.2f in ejection, %.2f in filling; p_RV %.2f in "
+                      "ejection, %.2f in filling.\n",
+                      a["LV"]["ejection"].get<double>(),
+                      a["LV"]["filling"].get<double>(),
+                      a["RV"]["ejection"].get<double>(),
+                      a["RV"]["filling"].get<double>());
+        md << line;
+      }
     md << "\nTotal activation time: " << activation << ".\n\n"
        << "Peak mean / min / max axial stress over the beat [kPa]:\n\n"
        << "| | peak mean | min | max |\n|---|---|---|---|\n";

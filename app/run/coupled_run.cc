@@ -259,11 +259,23 @@ namespace app
           edpvr_[k].insert(edpvr_[k].end(),
                            inflation.edpvr[k].begin(),
                            inflation.edpvr[k].end());
+        // The passive EDPVR from the unloaded state (V [mL], p [mmHg]),
+        // a point per step.
+        nlohmann::ordered_json edpvr;
+        for (unsigned k = 0; k < 2; ++k)
+          {
+            nlohmann::ordered_json points = nlohmann::ordered_json::array();
+            points.push_back({unloaded[k], 0.0});
+            for (const auto &sample : inflation.edpvr[k])
+              points.push_back({sample.volume, sample.pressure});
+            edpvr[k == 0 ? "lv_mL_mmHg" : "rv_mL_mmHg"] = points;
+          }
         progress_.report["inflation"] = {
           {"steps", inflation.steps.size()},
           {"newton_iterations", iterations},
           {"lv_pressure_mmHg", model_->pressures_mmHg()[0]},
-          {"rv_pressure_mmHg", model_->pressures_mmHg()[1]}};
+          {"rv_pressure_mmHg", model_->pressures_mmHg()[1]},
+          {"edpvr", edpvr}};
       }
     catch (const NewtonDivergence &failure)
       {

@@ -26,6 +26,20 @@ namespace solver::analysis
   measure_beat(const std::vector<double> &volume,
                const std::vector<double> &pressure);
 
+  /**
+   * The step-to-step alternation of a pressure trace (the sawtooth of a
+   * lagging coupling) in a valve phase. The phase: the longest run of
+   * samples where @p open is true, closures of at most two samples bridged
+   * (a sawtooth makes the valve flicker). Inside it, with the second
+   * differences s_k = p_{k+1} - 2 p_k + p_{k-1}: where two consecutive ones
+   * change sign, min(|s_k|, |s_{k+1}|) / 2; the largest of those [mmHg].
+   * A zigzag p_k = q_k + (-1)^k a on a smooth q gives its peak-to-peak 2a;
+   * a smooth trace O(Delta t^2) and more only at a kink. 0 without a phase.
+   */
+  double
+  pressure_alternation(const std::vector<double> &pressure,
+                       const std::vector<bool>   &open);
+
   /// |b - a| / |a|, the beat-to-beat change used for the limit cycle.
   double
   relative_change(double a, double b);

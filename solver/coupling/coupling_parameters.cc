@@ -33,6 +33,14 @@ namespace solver::coupling
                       "Monodomain on the deformed configuration, "
                       "J F^-1 D F^-T with F from the L2-projected grad d "
                       "(paper eq. (2)); updated every mechanics step");
+    prm.declare_entry("circulation coupling",
+                      "staggered",
+                      dealii::Patterns::Selection("staggered|monolithic"),
+                      "'staggered': the paper's SIS scheme, the circulation "
+                      "advanced with the previous step's pressures; "
+                      "'monolithic': with the step's own pressures, inside "
+                      "the volume-constrained Newton (no lag, no sawtooth "
+                      "at large Delta t)");
     prm.declare_entry("inflation steps",
                       "4",
                       Integer(1, 100),
@@ -103,6 +111,9 @@ namespace solver::coupling
     substeps                  = prm.get_integer("substeps");
     inflation_steps           = prm.get_integer("inflation steps");
     mechano_electric_feedback = prm.get_bool("mechano-electric feedback");
+    circulation_coupling      = prm.get("circulation coupling") == "monolithic"
+                                  ? CirculationCoupling::monolithic
+                                  : CirculationCoupling::staggered;
     duration                  = prm.get_double("duration");
     output_interval           = prm.get_double("output interval");
     frames                    = prm.get_bool("frames");

@@ -22,6 +22,18 @@ namespace solver::coupling
     unsigned max_emulator_beats;
   };
 
+  /// How the 3D cavities and the circulation exchange pressures and
+  /// volumes within a step (docs/coupling.md).
+  enum class CirculationCoupling
+  {
+    /// The paper's SIS scheme (Sec. 3.1): the circulation advanced with the
+    /// pressures of the previous step, then the 3D at its volumes.
+    staggered,
+    /// The circulation advanced with the step's own pressures inside the
+    /// volume-constrained Newton (no lag).
+    monolithic
+  };
+
   /// Parameters of the 3D-0D electromechanics (paper Secs. 3.1-3.3).
   struct CouplingParameters
   {
@@ -45,7 +57,8 @@ namespace solver::coupling
     /// configuration, J F^-1 D F^-T with F recovered from d^n after every
     /// mechanics step (paper eq. (2), Sec. 3.1). Reassembles the EP
     /// matrices once per Delta t (their AMG is kept while it works).
-    bool mechano_electric_feedback;
+    bool                mechano_electric_feedback;
+    CirculationCoupling circulation_coupling;
     /// Load steps of the end-diastolic inflation to the circulation's
     /// initial V_LV, V_RV (paper Sec. 2.3).
     unsigned inflation_steps;

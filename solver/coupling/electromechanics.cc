@@ -239,19 +239,11 @@ namespace solver::coupling
     split_.activation += timer.wall_time();
     timer.restart();
 
-    // 3. Circulation with p^n.
-    const std::array<double, 2> p = pressures_mmHg();
-    lv_.set_pressure(p[0]);
-    rv_.set_pressure(p[1]);
-    circulation_->advance(time_, time_step_, state_);
-    split_.circulation += timer.wall_time();
-    timer.restart();
-
-    // 4. Mechanics with the volume constraints.
-    const ConstrainedStepReport report = constrained_->solve_step(
-      time_step_,
-      {{state_[circulation::CirculationState::V_LV] * millilitre,
-        state_[circulation::CirculationState::V_RV] * millilitre}});
+    // 3-4. Circulation and mechanics with the volume constraints.
+    const ConstrainedStepReport report =
+      coupling_.circulation_coupling == CirculationCoupling::staggered
+        ? staggered_circulation_and_mechanics(timer)
+        : monolithic_circulation_and_mechanics();
     split_.mechanics += timer.wall_time();
     timer.restart();
 
@@ -259,6 +251,64 @@ namespace solver::coupling
     update_deformation();
     split_.electrophysiology += timer.wall_time();
     time_ += time_step_;
+    return report;
+  }
+
+  ConstrainedStepReport
+  Electromechanics::staggered_circulation_and_mechanics(dealii::Timer &timer)
+  {
+    // The paper's SIS scheme (Sec. 3.1): the circulation with p^n, then
+    // the 3D at its volumes V^{n+1}.
+    const std::array<double, 2> p = pressures_mmHg();
+    lv_.set_pressure(p[0]);
+    rv_.set_pressure(p[1]);
+    circulation_->advance(time_, time_step_, state_);
+    split_.circulation += timer.wall_time();
+    timer.restart();
+    return constrained_->solve_step(
+      time_step_,
+      {{state_[circulation::CirculationState::V_LV] * millilitre,
+        state_[circulation::CirculationState::V_RV] * millilitre}});
+  }
+
+  ConstrainedStepReport
+  Electromechanics::monolithic_circulation_and_mechanics()
+  {
+    // V^{n+1}_k = V^0D_k(p^{n+1}): the circulation's RK4 step from c^n
+    // with the step's own pressures, evaluated at every Newton iterate;
+    // D = dV^0D/dp by forward differences (the 0D step is cheap).
+    const circulation::CirculationState start = state_;
+    const auto after_step = [&](const std::array<double, 2> &p) {
+      circulation::CirculationState c = start;
+      lv_.set_pressure(p[0] / mmHg);
+      rv_.set_pressure(p[1] / mmHg);
+      circulation_->advance(time_, time_step_, c);
+      return c;
+    };
+    const auto volumes = [&](const std::array<double, 2> &p) {
+      const circulation::CirculationState c = after_step(p);
+      return std::array<double, 2>{
+        {c[circulation::CirculationState::V_LV] * millilitre,
+         c[circulation::CirculationState::V_RV] * millilitre}};
+    };
+    const VolumeConstrainedMechanics::VolumeLaw law =
+      [&](const std::array<double, 2>                  &p,
+          VolumeConstrainedMechanics::VolumeDerivative &derivative) {
+        constexpr double            delta = 1e-3 * mmHg;
+        const std::array<double, 2> v     = volumes(p);
+        for (unsigned k = 0; k < 2; ++k)
+          {
+            std::array<double, 2> shifted = p;
+            shifted[k] += delta;
+            const std::array<double, 2> w = volumes(shifted);
+            for (unsigned j = 0; j < 2; ++j)
+              derivative[j][k] = (w[j] - v[j]) / delta;
+          }
+        return v;
+      };
+    const ConstrainedStepReport report =
+      constrained_->solve_step(time_step_, law);
+    state_ = after_step(report.pressures);
     return report;
   }
 

@@ -15,6 +15,8 @@
 #include "solver/fibers/fiber_field.h"
 #include "solver/mechanics/mechanics_solver.h"
 
+#include <deal.II/base/timer.h>
+
 #include <array>
 #include <memory>
 
@@ -183,6 +185,14 @@ namespace solver::coupling
 
     void
     update_activation();
+    /// Steps 3-4 of step(), the paper's way: the circulation with p^n
+    /// (its time added to the split, @p timer restarted), then the 3D.
+    ConstrainedStepReport
+    staggered_circulation_and_mechanics(dealii::Timer &timer);
+    /// Steps 3-4 without lag: the circulation with p^{n+1} inside the
+    /// volume-constrained Newton.
+    ConstrainedStepReport
+    monolithic_circulation_and_mechanics();
     /// MEF: the EP matrices from the current displacement.
     void
     update_deformation();

@@ -5,6 +5,7 @@
 #include "solver/core/units.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/mechanics/mechanics_solver.h"
+#include "solver/numerics/anderson_acceleration.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -84,6 +85,12 @@ namespace solver::coupling
                       "stop when the inflated Omega_0 matches every imaged "
                       "vertex to this distance [mm]");
     prm.declare_entry("max iterations", "20", Integer(1, 1000), "");
+    prm.declare_entry("anderson depth",
+                      "5",
+                      Integer(0, 20),
+                      "differences of earlier iterates that Anderson "
+                      "acceleration mixes into each fixed-point step; 0: "
+                      "the plain iteration (Sellier's)");
     prm.declare_entry("load steps",
                       "2",
                       Integer(1, 100),
@@ -105,6 +112,7 @@ namespace solver::coupling
                                                   "ratio");
     tolerance      = core::metre_per_millimetre * prm.get_double("tolerance");
     max_iterations = prm.get_integer("max iterations");
+    anderson_depth = prm.get_integer("anderson depth");
     load_steps     = prm.get_integer("load steps");
     prm.leave_subsection();
     prm.leave_subsection();
@@ -135,6 +143,7 @@ namespace solver::coupling
     const std::vector<Point<3>>     imaged = mesh.get_vertices();
     std::vector<Point<3>>           current(imaged);
     std::vector<ReferenceIteration> iterations;
+    numerics::AndersonAcceleration  anderson(parameters_.anderson_depth);
     try
       {
         for (unsigned k = 0; k < parameters_.max_iterations; ++k)
@@ -155,20 +164,32 @@ namespace solver::coupling
                                        parameters_.load_steps))
               newton += step.iterations;
 
-            // r_k = x_k + d_k - X; x_{k+1} = x_k - r_k.
-            const auto d        = vertex_displacements(solver, imaged.size());
-            double     mismatch = 0;
-            std::vector<Point<3>> next(current);
+            // r_k = x_k + d_k - X; the plain step is x_{k+1} = x_k - r_k
+            // = X - d_k =: g(x_k), accelerated (Anderson) unless the
+            // mismatch grew, which restarts the acceleration.
+            const auto          d = vertex_displacements(solver, imaged.size());
+            double              mismatch = 0;
+            std::vector<double> x(3 * imaged.size()), g(3 * imaged.size());
             for (std::size_t i = 0; i < imaged.size(); ++i)
               {
                 const dealii::Tensor<1, 3> r = current[i] + d[i] - imaged[i];
                 mismatch                     = std::max(mismatch, r.norm());
-                next[i]                      = current[i] - r;
+                for (unsigned c = 0; c < 3; ++c)
+                  {
+                    x[3 * i + c] = current[i][c];
+                    g[3 * i + c] = current[i][c] - r[c];
+                  }
               }
             iterations.push_back({mismatch, newton});
             if (mismatch <= parameters_.tolerance)
               return iterations;
-            current = next;
+            if (iterations.size() > 1 &&
+                mismatch > iterations[iterations.size() - 2].mismatch)
+              anderson.restart();
+            const std::vector<double> next = anderson.next(x, g);
+            for (std::size_t i = 0; i < imaged.size(); ++i)
+              for (unsigned c = 0; c < 3; ++c)
+                current[i][c] = next[3 * i + c];
             move_vertices(mesh, current);
           }
       }

@@ -31,6 +31,8 @@ namespace solver::coupling
     /// imaged position [m] (the scene gives mm).
     double   tolerance;
     unsigned max_iterations;
+    /// Depth of the Anderson acceleration of the fixed point (0: plain).
+    unsigned anderson_depth;
     unsigned load_steps; ///< of each inflation to p~
 
     static void
@@ -56,6 +58,8 @@ namespace solver::coupling
    *
    *   x_0 = X,   x_{k+1} = x_k - (x_k + d_k(x_k) - X),
    *
+   * accelerated by Anderson mixing of the last steps
+   * (numerics::AndersonAcceleration; restarted whenever the mismatch grows),
    * where X are the imaged vertices and d_k the displacement of the static
    * inflation of the mesh with vertices x_k. The fibers are generated again
    * on every x_k: at convergence they are those of Omega_0 (the paper's

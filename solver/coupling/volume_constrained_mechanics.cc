@@ -49,15 +49,15 @@ namespace solver::coupling
   class VolumeConstrainedMechanics::NewtonStep : public numerics::NewtonProblem
   {
   public:
-    NewtonStep(VolumeConstrainedMechanics  &problem,
-               const double                 time_step,
-               const std::array<double, 2> &target_volumes,
-               ConstrainedStepReport       &result,
-               const Vector                &start)
+    NewtonStep(VolumeConstrainedMechanics &problem,
+               const double                time_step,
+               const VolumeLaw            &law,
+               ConstrainedStepReport      &result,
+               const Vector               &start)
         : problem_(problem)
         , mechanics_(problem.mechanics_)
         , time_step_(time_step)
-        , target_volumes_(target_volumes)
+        , law_(law)
         , result_(result)
         , iterate_(start)
         , current_(mechanics_.dof_handler().locally_owned_dofs(),
@@ -65,6 +65,7 @@ namespace solver::coupling
         , candidate_(current_)
     {
       current_ = iterate_;
+      update_targets();
     }
 
     /// The ghosted iterate.
@@ -108,14 +109,18 @@ namespace solver::coupling
 
       // The Schur complement: sum_k (g_j . w_k) dp_k = g_j . v + V_j -
       // target_j.
+      // With pressure-dependent targets, + D_jk (class documentation).
       const auto &g       = gradients_;
+      const auto &D       = target_derivative_;
       const bool  lv      = problem_.cavities_[0].has_value();
       const bool  rv      = problem_.cavities_[1].has_value();
       pressure_increment_ = {{0, 0}};
       if (lv && rv)
         {
-          const double a00 = g[0] * w[0], a01 = g[0] * w[1];
-          const double a10 = g[1] * w[0], a11 = g[1] * w[1];
+          const double a00    = g[0] * w[0] + D[0][0];
+          const double a01    = g[0] * w[1] + D[0][1];
+          const double a10    = g[1] * w[0] + D[1][0];
+          const double a11    = g[1] * w[1] + D[1][1];
           const double b0     = g[0] * increment_ + volume_residual_[0];
           const double b1     = g[1] * increment_ + volume_residual_[1];
           const double det    = a00 * a11 - a01 * a10;
@@ -125,8 +130,8 @@ namespace solver::coupling
       else
         for (unsigned k = 0; k < 2; ++k)
           if (problem_.cavities_[k])
-            pressure_increment_[k] =
-              (g[k] * increment_ + volume_residual_[k]) / (g[k] * w[k]);
+            pressure_increment_[k] = (g[k] * increment_ + volume_residual_[k]) /
+                                     (g[k] * w[k] + D[k][k]);
       for (unsigned k = 0; k < 2; ++k)
         if (problem_.cavities_[k])
           increment_.add(-pressure_increment_[k], w[k]);
@@ -179,6 +184,7 @@ namespace solver::coupling
               tolerance * std::max(std::abs(problem_.pressures_[k]), mmHg);
         }
       current_ = candidate_;
+      update_targets();
     }
 
     double
@@ -248,17 +254,27 @@ namespace solver::coupling
     }
 
   private:
-    VolumeConstrainedMechanics  &problem_;
-    mechanics::MechanicsSolver  &mechanics_;
-    const double                 time_step_;
-    const std::array<double, 2> &target_volumes_;
-    ConstrainedStepReport       &result_;
-    Vector                       iterate_; ///< ghosted
-    Vector                       current_, candidate_, increment_;
-    std::array<Vector, 2>        gradients_; ///< dV3D_k/dd at the iterate
-    std::array<double, 2>        volume_residual_{{0, 0}};
-    std::array<double, 2>        pressure_increment_{{0, 0}};
-    bool                         small_increment_ = false;
+    /// The targets and their derivative at the current multipliers.
+    void
+    update_targets()
+    {
+      target_derivative_ = {};
+      target_volumes_    = law_(problem_.pressures_, target_derivative_);
+    }
+
+    VolumeConstrainedMechanics &problem_;
+    mechanics::MechanicsSolver &mechanics_;
+    const double                time_step_;
+    const VolumeLaw            &law_;
+    std::array<double, 2>       target_volumes_{{0, 0}};
+    VolumeDerivative            target_derivative_{};
+    ConstrainedStepReport      &result_;
+    Vector                      iterate_; ///< ghosted
+    Vector                      current_, candidate_, increment_;
+    std::array<Vector, 2>       gradients_; ///< dV3D_k/dd at the iterate
+    std::array<double, 2>       volume_residual_{{0, 0}};
+    std::array<double, 2>       pressure_increment_{{0, 0}};
+    bool                        small_increment_ = false;
   };
 
   std::pair<VolumeConstrainedMechanics::Vector, std::array<double, 2>>
@@ -268,7 +284,11 @@ namespace solver::coupling
     NewtonReport                &report)
   {
     ConstrainedStepReport result;
-    NewtonStep            step(*this, 0, target_volumes, result, u);
+    const VolumeLaw fixed = [&target_volumes](const std::array<double, 2> &,
+                                              VolumeDerivative &) {
+      return target_volumes;
+    };
+    NewtonStep step(*this, 0, fixed, result, u);
     if (!step.linearize(report))
       throw NewtonDivergence("coupling: J <= 0 at a Newton iterate of the "
                              "step from t = " +
@@ -283,13 +303,23 @@ namespace solver::coupling
     const double                 time_step,
     const std::array<double, 2> &target_volumes)
   {
+    return solve_step(time_step,
+                      [&target_volumes](const std::array<double, 2> &,
+                                        VolumeDerivative &) {
+                        return target_volumes;
+                      });
+  }
+
+  ConstrainedStepReport
+  VolumeConstrainedMechanics::solve_step(const double     time_step,
+                                         const VolumeLaw &law)
+  {
     ConstrainedStepReport result;
     mechanics_.begin_step(time_step);
     pressures_       = mechanics_.pressures();
     result.pressures = pressures_; // restored on failure
     // From d^n, the first iterate.
-    NewtonStep step(
-      *this, time_step, target_volumes, result, mechanics_.displacement());
+    NewtonStep step(*this, time_step, law, result, mechanics_.displacement());
     result.newton =
       numerics::solve_newton(step,
                              {parameters_.max_iterations, /*max_halvings=*/8});

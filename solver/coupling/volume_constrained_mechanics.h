@@ -6,6 +6,7 @@
 #include "solver/mechanics/mechanics_solver.h"
 
 #include <array>
+#include <functional>
 #include <optional>
 
 namespace solver::coupling
@@ -52,6 +53,13 @@ namespace solver::coupling
    *
    * A ventricle without a cavity (std::nullopt) keeps its pressure fixed:
    * the 1x1 reduction (LV-only problems, tests).
+   *
+   * The targets may also depend on the pressures, V_k = V^0D_k(p) (the
+   * circulation advanced over the step with the step's own pressures: the
+   * monolithic 3D-0D coupling, docs/coupling.md). The constraint rows then
+   * read g_j^T delta d - sum_k D_jk delta p_k = -(V3D_j - V^0D_j(p)) with
+   * D = dV^0D/dp, so the 2x2 system gains +D_jk; Newton stays quadratic
+   * in (d, p) and needs no extra 3D solve.
    */
   class VolumeConstrainedMechanics
   {
@@ -69,6 +77,13 @@ namespace solver::coupling
     std::array<double, 2>
     volumes() const;
 
+    /// dV_j/dp_k [m^3/Pa].
+    using VolumeDerivative = std::array<std::array<double, 2>, 2>;
+    /// The target volumes [m^3] at the pressures [Pa], and their derivative.
+    using VolumeLaw = std::function<
+      std::array<double, 2>(const std::array<double, 2> &pressures,
+                            VolumeDerivative            &derivative)>;
+
     /**
      * One step of size @p time_step [s] to the target volumes [m^3], from
      * d^n and the mechanics solver's current pressures (the initial
@@ -79,6 +94,11 @@ namespace solver::coupling
      */
     ConstrainedStepReport
     solve_step(double time_step, const std::array<double, 2> &target_volumes);
+
+    /// As above, with the targets V_k = @p law(p) evaluated at every
+    /// iterate's pressures (the monolithic coupling).
+    ConstrainedStepReport
+    solve_step(double time_step, const VolumeLaw &law);
 
     /// The linearized solve of one Newton iteration at displacement @p u
     /// (ghosted): (delta d, delta p_LV, delta p_RV) by the Schur complement.

@@ -107,23 +107,23 @@ namespace solver::geometry
                       "gmsh; 'file': the gmsh .msh of 'mesh file'");
     declare_ellipsoid(prm,
                       "lv epicardium",
-                      {0, 35, 35, 62},
+                      {0, 36, 36, 76},
                       "LV epicardial ellipsoid");
     declare_ellipsoid(prm,
                       "lv endocardium",
-                      {0, 25, 25, 55},
+                      {0, 26, 26, 70},
                       "LV cavity ellipsoid");
     declare_ellipsoid(prm,
                       "rv epicardium",
-                      {22, 50, 40, 56},
+                      {22, 50, 40, 70},
                       "RV epicardial ellipsoid (the RV offset)");
     declare_ellipsoid(prm,
                       "rv endocardium",
-                      {22, 46, 36, 52},
+                      {22, 46, 36, 66},
                       "RV cavity ellipsoid, less the LV");
     prm.declare_entry(
       "base height",
-      "0",
+      "10",
       Double(-500, 500),
       "[mm] z of the basal plane that truncates both ventricles");
     prm.declare_entry(

@@ -221,6 +221,7 @@ heartloop_cli_test(run_coupled_unreachable_volume EXIT 2 ONE_LINE
   ARGS run scenes/demo.prm --out ${WORK}/coupled_unreachable
        --set "circulation/initial state/V_LV=400" --set "ep run/prepacing beats=0"
        --set "coupling/reference configuration/recover=false"
+       --set "electrophysiology/conduction velocity/calibrate=false"
   STDERR "--set: entry .circulation/initial state/V_LV.: the end-diastolic inflation does not reach V_LV = 400 mL.*passed 50 mmHg" ABSENT ${WORK}/coupled_unreachable)
 # A Newton that cannot converge (T_a^max = 1 GPa: the first step's resting
 # tension crushes the wall): where and when, what exists written (the last

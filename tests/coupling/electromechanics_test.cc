@@ -53,10 +53,10 @@ namespace
     scene.override_entry("coupling/substeps=10");
     scene.override_entry("coupling/inflation steps=1");
     scene.override_entry("electrophysiology/time step=0.1");
-    // Reachable end-diastolic volumes of this geometry (unloaded: LV 71 mL,
-    // RV 80 mL).
-    scene.override_entry("circulation/initial state/V_LV=80");
-    scene.override_entry("circulation/initial state/V_RV=86");
+    // End-diastolic volumes a little above the mesh's (here stress-free)
+    // cavities, LV 119 mL and RV 119 mL (docs/geometry.md).
+    scene.override_entry("circulation/initial state/V_LV=128");
+    scene.override_entry("circulation/initial state/V_RV=128");
     parameters.parse(scene);
     return parameters;
   }
@@ -119,13 +119,24 @@ namespace
     Electromechanics model(setup, parameters.circulation.initial_state);
 
     // The wall of the reference configuration: the LV endocardial apex at
-    // z = -55 mm below the base z = 0; on the mid-ventricular slice
-    // z = -27.5 mm the ellipsoids (25, 25, 55) and (35, 35, 62) are 9.72 mm
+    // z = -c_endo below the base z = h; on the mid-ventricular slice
+    // z_m = (h - c_endo) / 2 the LV ellipsoids are r_epi(z_m) - r_endo(z_m)
     // apart (a polyhedral surface of 5 mm tetrahedra: within 1 mm).
+    const auto  &geometry = parameters.geometry;
+    const double z_m =
+      (geometry.base_height - geometry.lv_endocardium.radius_z) / 2;
+    const auto radius_at = [z_m](const solver::geometry::Ellipsoid &e) {
+      return e.radius_x * std::sqrt(1 - std::pow(z_m / e.radius_z, 2));
+    };
     const solver::analysis::WallMotion wall(model.mechanics());
     const solver::analysis::WallSample reference = wall.measure();
-    EXPECT_NEAR(reference.apico_basal_length, 55, 1);
-    EXPECT_NEAR(reference.wall_thickness, 9.72, 1);
+    EXPECT_NEAR(reference.apico_basal_length,
+                geometry.base_height + geometry.lv_endocardium.radius_z,
+                1);
+    EXPECT_NEAR(reference.wall_thickness,
+                radius_at(geometry.lv_epicardium) -
+                  radius_at(geometry.lv_endocardium),
+                1);
 
     const auto inflation = model.inflate_to_end_diastole();
     // Inflation stretches the wall: longer, thinner.

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 namespace
 {
@@ -188,6 +189,46 @@ namespace
       EXPECT_NEAR(dp[k], x(n + k), 1e-8 * std::abs(x(n + k)));
   }
 
+  namespace land = solver::verification::land2015;
+
+  /// The truncated ellipsoid of Land et al. 2015 (r = 1) as an LV alone:
+  /// pericardial springs, the energy-consistent base, the cavity closed by
+  /// the plane z = 5 mm.
+  struct LandVentricle
+  {
+    LandVentricle()
+    {
+      land::create_ellipsoid(tria, 1);
+    }
+
+    /// A fresh solver on the mesh, with the benchmark's fibers.
+    std::unique_ptr<MechanicsSolver>
+    make_solver() const
+    {
+      auto solver =
+        std::make_unique<MechanicsSolver>(mechanics, tria, boundaries);
+      solver->set_material_frames(land::ellipsoid_material_frame);
+      return solver;
+    }
+
+    dealii::parallel::distributed::Triangulation<3> tria{MPI_COMM_WORLD};
+    MechanicsParameters                             mechanics = [] {
+      MechanicsParameters p = parameters();
+      p.pericardium         = {2e5, 2e4, 2e4, 2e3};
+      p.newton.linear_tolerance = 1e-10;
+      return p;
+    }();
+    const MechanicsBoundaries                        boundaries{{},
+                                         {land::ellipsoid_epicardium},
+                                         {land::ellipsoid_endocardium},
+                                         {},
+                                         {land::ellipsoid_base}};
+    const std::array<std::optional<CavityVolume>, 2> cavities{
+      {CavityVolume({land::ellipsoid_endocardium},
+                    CavityLid{Point<3>(0, 0, 0.005), Tensor<1, 3>({0, 0, 1})}),
+       std::nullopt}};
+  };
+
   /// Newton on (d, p) for an LV alone (the 1x1 reduction): the truncated
   /// ellipsoid of Land et al. 2015 (r = 1) with pericardial springs and the
   /// energy-consistent base, inflated by 10 % of its volume. The volume is
@@ -195,24 +236,11 @@ namespace
   /// same start it gives back the same displacement.
   TEST(VolumeConstraint, MultiplierReproducesTheConstrainedState)
   {
-    namespace land = solver::verification::land2015;
-    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
-    land::create_ellipsoid(tria, 1);
-    MechanicsParameters p     = parameters();
-    p.pericardium             = {2e5, 2e4, 2e4, 2e3};
-    p.newton.linear_tolerance = 1e-10;
-    const MechanicsBoundaries ellipsoid{{},
-                                        {land::ellipsoid_epicardium},
-                                        {land::ellipsoid_endocardium},
-                                        {},
-                                        {land::ellipsoid_base}};
-    MechanicsSolver           solver(p, tria, ellipsoid);
-    solver.set_material_frames(land::ellipsoid_material_frame);
-    const std::array<std::optional<CavityVolume>, 2> cavities{
-      {CavityVolume({land::ellipsoid_endocardium},
-                    CavityLid{Point<3>(0, 0, 0.005), Tensor<1, 3>({0, 0, 1})}),
-       std::nullopt}};
-    const double reference = cavities[0]->reference(tria);
+    const LandVentricle lv;
+    const auto         &cavities  = lv.cavities;
+    const auto          owned     = lv.make_solver();
+    MechanicsSolver    &solver    = *owned;
+    const double        reference = cavities[0]->reference(lv.tria);
     EXPECT_GT(reference, 1e-6); // about 1.3 mL between apex and lid
     VolumeConstrainedMechanics constrained(solver, cavities);
     const auto report = constrained.solve_step(1, {{1.1 * reference, 0}});
@@ -222,8 +250,8 @@ namespace
     EXPECT_GT(report.pressures[0], 100.0); // inflating needs a pressure
     EXPECT_EQ(report.pressures[1], 0.0);
 
-    MechanicsSolver plain(p, tria, ellipsoid);
-    plain.set_material_frames(land::ellipsoid_material_frame);
+    const auto       plain_owned = lv.make_solver();
+    MechanicsSolver &plain       = *plain_owned;
     plain.set_pressures(report.pressures[0], 0);
     plain.solve_static();
     Vector difference(solver.dof_handler().locally_owned_dofs(),
@@ -233,5 +261,64 @@ namespace
     difference        = plain.displacement();
     difference.add(-1, constrained_state);
     EXPECT_LT(difference.l2_norm(), 1e-6 * constrained_state.l2_norm());
+  }
+
+  /// Targets that depend on the pressure (the monolithic 3D-0D coupling):
+  /// the same ellipsoid ejecting into a resistance, V(p) = V_a - C (p - p_a)
+  /// with C = Delta t / R, C about twice the cavity's compliance (the gain
+  /// of an ejection at Delta t = 5 ms). Newton meets V3D = V(p) at its own
+  /// final p, as fast as with a fixed target, and that p imposed as the
+  /// fixed target V(p) gives back the same state. The staggered iteration
+  /// p_{k+1} = p3D(V(p_k)) on the same law alternates around p with a
+  /// growing amplitude: the sawtooth.
+  TEST(VolumeConstraint, PressureDependentTargetIsMetAtItsOwnPressure)
+  {
+    const LandVentricle lv;
+    const auto         &cavities  = lv.cavities;
+    const double        reference = cavities[0]->reference(lv.tria);
+    // The cavity's compliance near the 10 % inflation: about 1e-9 m^3/Pa.
+    const double V_a = 1.1 * reference, p_a = 0, C = 2e-9;
+    const VolumeConstrainedMechanics::VolumeLaw law =
+      [&](const std::array<double, 2>                  &pressures,
+          VolumeConstrainedMechanics::VolumeDerivative &derivative) {
+        derivative[0][0] = -C;
+        return std::array<double, 2>{{V_a - C * (pressures[0] - p_a), 0}};
+      };
+
+    const auto                 owned  = lv.make_solver();
+    MechanicsSolver           &solver = *owned;
+    VolumeConstrainedMechanics constrained(solver, cavities);
+    const auto                 report = constrained.solve_step(1, law);
+    ASSERT_TRUE(report.newton.converged);
+    EXPECT_LE(report.newton.iterations, 10u);
+    const double p_final = report.pressures[0];
+    EXPECT_GT(p_final, p_a);
+    EXPECT_NEAR(report.volumes[0], V_a - C * (p_final - p_a), 1e-8 * reference);
+    // The pressure moved the target by more than a tenth of the inflation.
+    EXPECT_GT(V_a - report.volumes[0], 0.1 * (V_a - reference));
+
+    const auto                 fixed_owned = lv.make_solver();
+    MechanicsSolver           &fixed       = *fixed_owned;
+    VolumeConstrainedMechanics fixed_target(fixed, cavities);
+    const auto                 check =
+      fixed_target.solve_step(1, {{V_a - C * (p_final - p_a), 0}});
+    ASSERT_TRUE(check.newton.converged);
+    EXPECT_NEAR(check.pressures[0], p_final, 1e-6 * p_final);
+
+    // Staggered, from 10 % below p.
+    std::vector<double> errors{-0.1 * p_final};
+    for (unsigned k = 0; k < 3; ++k)
+      {
+        const double p_k = p_final + errors.back();
+        const auto   next =
+          fixed_target.solve_step(1, {{V_a - C * (p_k - p_a), 0}});
+        ASSERT_TRUE(next.newton.converged);
+        errors.push_back(next.pressures[0] - p_final);
+      }
+    for (unsigned k = 1; k < errors.size(); ++k)
+      {
+        EXPECT_LT(errors[k] * errors[k - 1], 0) << "alternates, step " << k;
+        EXPECT_GT(std::abs(errors[k]), std::abs(errors[k - 1])) << "grows";
+      }
   }
 } // namespace

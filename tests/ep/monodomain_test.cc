@@ -462,21 +462,20 @@ TEST(FiveSiteProtocol, PlacedOnTheEndocardiaWithThePaperOnsets)
   MonodomainSolver             solver(parameters, fibers);
   const std::vector<Stimulus> &stimuli = solver.stimuli();
 
-  // Assert: the rules of place_five_site_protocol() on the ellipsoids
-  // (docs/geometry.md: LV endocardium (0; 25, 25, 55), LV epicardium
-  // (0; 35, 35, 62), RV endocardium (22; 46, 36, 52), base z = 0) [mm].
+  // Assert: the rules of place_five_site_protocol() on the default
+  // ellipsoids (docs/geometry.md), centres in mm.
   ASSERT_EQ(stimuli.size(), 5u);
-  const auto on_ellipsoid = [](const dealii::Point<3> &p,
-                               const double            centre_x,
-                               const double            a,
-                               const double            b,
-                               const double            c) {
-    return std::sqrt(std::pow((p[0] - centre_x) / a, 2) +
-                     std::pow(p[1] / b, 2) + std::pow(p[2] / c, 2));
+  const auto on_ellipsoid = [](const dealii::Point<3>            &p,
+                               const solver::geometry::Ellipsoid &e) {
+    return std::sqrt(std::pow((p[0] - e.centre_x) / e.radius_x, 2) +
+                     std::pow(p[1] / e.radius_y, 2) +
+                     std::pow(p[2] / e.radius_z, 2));
   };
   for (unsigned s = 0; s < 3; ++s)
     {
-      EXPECT_NEAR(on_ellipsoid(stimuli[s].centre, 0, 25, 25, 55), 1, 0.08);
+      EXPECT_NEAR(on_ellipsoid(stimuli[s].centre, geometry.lv_endocardium),
+                  1,
+                  0.08);
       EXPECT_DOUBLE_EQ(stimuli[s].onset, 0);
     }
   EXPECT_GT(stimuli[0].centre[0], 5); // anterior para-septal: +x, +y
@@ -484,8 +483,10 @@ TEST(FiveSiteProtocol, PlacedOnTheEndocardiaWithThePaperOnsets)
   EXPECT_GT(stimuli[1].centre[0], 20);                   // septal: +x
   EXPECT_LT(stimuli[2].centre[1], -20);                  // posterior: -y
   EXPECT_GT(stimuli[2].centre[2], stimuli[1].centre[2]); // basal
-  EXPECT_NEAR(on_ellipsoid(stimuli[3].centre, 0, 35, 35, 62), 1, 0.08);
-  EXPECT_NEAR(on_ellipsoid(stimuli[4].centre, 22, 46, 36, 52), 1, 0.08);
+  EXPECT_NEAR(on_ellipsoid(stimuli[3].centre, geometry.lv_epicardium), 1, 0.08);
+  EXPECT_NEAR(on_ellipsoid(stimuli[4].centre, geometry.rv_endocardium),
+              1,
+              0.08);
   EXPECT_GT(stimuli[4].centre[0], 60); // RV free wall, lateral
   for (unsigned s = 3; s < 5; ++s)
     EXPECT_DOUBLE_EQ(stimuli[s].onset, 5);

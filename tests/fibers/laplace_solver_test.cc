@@ -58,8 +58,10 @@ namespace solver::fibers
     const auto             base       = laplace.boundary_dofs({id::base});
     const dealii::Point<3> apex_point = laplace.lowest_vertex();
     const auto             apex       = laplace.dofs_at(apex_point);
-    // The LV epicardial apex of the default geometry is at z = -62 mm.
-    EXPECT_NEAR(apex_point[2], -0.062, 0.5e-3);
+    // The LV epicardial apex of the default geometry: z = -radius z.
+    EXPECT_NEAR(apex_point[2],
+                -1e-3 * testing::coarse_geometry().lv_epicardium.radius_z,
+                0.5e-3);
 
     std::vector<LaplaceSolver::Dirichlet> conditions;
     if (c.apex_to_base)

@@ -233,9 +233,10 @@ TEST_F(IdealizedMesh, HasEveryBoundaryIdAndNoInvertedCell)
   const MeshQuality quality = MeshQuality::measure(triangulation);
   EXPECT_GT(quality.min_scaled_jacobian, 0.0);
   EXPECT_LT(quality.max_aspect_ratio, 20.0);
-  // Myocardium between 80 and 160 mL: an adult-sized biventricle.
-  EXPECT_GT(quality.myocardial_volume, 80e-6);
-  EXPECT_LT(quality.myocardial_volume, 160e-6);
+  // Myocardium between 120 and 220 mL (126 to 231 g): an adult's LV and RV
+  // together (docs/geometry.md).
+  EXPECT_GT(quality.myocardial_volume, 120e-6);
+  EXPECT_LT(quality.myocardial_volume, 220e-6);
 }
 
 TEST(BiventricleMesh, BasalPlaneIsFlatAndEndocardiaReachIt)
@@ -321,8 +322,14 @@ TEST(CavityVolume, GivenLidOverridesTheBase)
 
 TEST(CavityVolume, IdealizedLvCavityApproachesTheHalfEllipsoid)
 {
-  // LV cavity: the ellipsoid (25, 25, 55) mm below z = 0, less nothing.
-  const double        exact = 2.0 / 3.0 * pi * 25e-3 * 25e-3 * 55e-3;
+  // LV cavity: the default LV endocardial ellipsoid (a, a, c) below the
+  // basal plane z = h, less nothing: pi a^2 (h + c - (h^3 + c^3) / (3 c^2)).
+  const BiventricleParameters defaults = parameters_with({});
+  const double                a = 1e-3 * defaults.lv_endocardium.radius_x;
+  const double                c = 1e-3 * defaults.lv_endocardium.radius_z;
+  const double                h = 1e-3 * defaults.base_height;
+  const double                exact =
+    pi * a * a * (h + c - (h * h * h + c * c * c) / (3 * c * c));
   std::vector<double> errors;
   for (const char *size : {"5", "3.5"})
     {
