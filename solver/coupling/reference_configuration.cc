@@ -9,6 +9,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -140,20 +141,28 @@ namespace solver::coupling
     if (mesh.n_global_levels() != 1)
       throw std::logic_error("ReferenceConfiguration: the mesh must not be "
                              "refined (its vertices are the geometry)");
-    const std::vector<Point<3>>     imaged = mesh.get_vertices();
-    std::vector<Point<3>>           current(imaged);
-    std::vector<ReferenceIteration> iterations;
-    numerics::AndersonAcceleration  anderson(parameters_.anderson_depth);
+    const std::vector<Point<3>>         imaged = mesh.get_vertices();
+    std::vector<Point<3>>               current(imaged);
+    std::vector<ReferenceIteration>     iterations;
+    numerics::AndersonAcceleration      anderson(parameters_.anderson_depth);
+    std::unique_ptr<fibers::FiberField> fiber_field;
     try
       {
         for (unsigned k = 0; k < parameters_.max_iterations; ++k)
           {
-            // The static problem (7) on the mesh x_k with its own fibers.
-            const fibers::FiberField fibers =
-              fibers::FiberGenerator(mesh, fibers_).generate();
+            // The static problem (7) on the mesh x_k with its own fibers,
+            // frozen once the mismatch is below 10 tolerances: the rules'
+            // discrete choices (bislerp axis flips) make the fibers, and so
+            // g, jump at the 0.01 mm scale (docs/coupling.md).
+            const bool freeze =
+              !iterations.empty() &&
+              iterations.back().mismatch <= 10 * parameters_.tolerance;
+            if (!fiber_field || !freeze)
+              fiber_field = std::make_unique<fibers::FiberField>(
+                fibers::FiberGenerator(mesh, fibers_).generate());
             mechanics::MechanicsSolver solver(
               mechanics_, mesh, mechanics::MechanicsBoundaries::biventricle());
-            solver.set_material_frames(fibers);
+            solver.set_material_frames(*fiber_field);
             for (unsigned q = 0; q < solver.n_quadrature_points(); ++q)
               solver.active_tension()[q] =
                 residual_tension_(solver.quadrature_xi_hat()[q]);

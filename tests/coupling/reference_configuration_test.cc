@@ -125,4 +125,38 @@ namespace
     // The fixed point's tolerance plus the Newton tolerance of the solves.
     EXPECT_LT(worst, 2 * reference.tolerance);
   }
+
+  /// The default tolerance, 0.01 mm, on two meshes (tetrahedra of 10 and
+  /// 9 mm). The plain fixed point with fibers regenerated at every iterate
+  /// stagnated at 0.01-0.02 mm (docs/coupling.md); with Anderson mixing and
+  /// the fibers frozen below 10 tolerances it converges. Two ranks only
+  /// (electromechanics.two_ranks): 14 fixed-point iterations take 2.7 min
+  /// on one.
+  TEST(ReferenceConfiguration, ReachesTheDefaultToleranceAtTwoResolutions)
+  {
+    if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
+      GTEST_SKIP() << "runs in electromechanics.two_ranks";
+    for (const double mesh_size : {10.0, 9.0})
+      {
+        auto parameters               = coarse_parameters();
+        parameters.geometry.mesh_size = mesh_size;
+        auto reference      = parameters.coupling.reference_configuration;
+        reference.tolerance = 1e-5; // 0.01 mm, the default
+        Mesh mesh(MPI_COMM_WORLD);
+        solver::geometry::BiventricleMesh(parameters.geometry).create(mesh);
+        const auto iterations =
+          ReferenceConfiguration(reference,
+                                 parameters.mechanics,
+                                 parameters.fibers,
+                                 [](double) { return 1e3; })
+            .recover(mesh);
+        if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+          std::printf("mesh %.0f mm: %zu iterations to %.2e mm\n",
+                      mesh_size,
+                      iterations.size(),
+                      1e3 * iterations.back().mismatch);
+        EXPECT_LE(iterations.back().mismatch, reference.tolerance);
+        EXPECT_LE(iterations.size(), 12u);
+      }
+  }
 } // namespace
