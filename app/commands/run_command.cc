@@ -12,6 +12,7 @@
 #include "render/backends/png_file.h"
 #include "solver/analysis/ventricle_biomarkers.h"
 #include "solver/circulation/circulation_simulation.h"
+#include "solver/circulation/limit_cycle.h"
 #include "solver/circulation/state_file.h"
 #include "solver/core/input_error.h"
 #include "solver/core/progress_reporter.h"
@@ -100,6 +101,34 @@ namespace app
           std::cerr << "heartloop: error: " << error.what() << '\n';
         return bad_input;
       }
+
+    // The circulation's own limit cycle as the initial state: the 0D model
+    // alone, milliseconds; the same on every rank.
+    if (parameters.circulation.start_at_limit_cycle)
+      try
+        {
+          const auto settled = solver::circulation::settle_circulation(
+            parameters.circulation,
+            parameters.time.heartbeat_period,
+            initial_state);
+          initial_state = settled.state;
+          using S       = CirculationState;
+          if (is_root)
+            std::cout << "circulation: the 0D limit cycle (1e-4) in "
+                      << settled.beats.size() << " beats; starting from V_LV "
+                      << initial_state[S::V_LV] << ", V_RV "
+                      << initial_state[S::V_RV] << " mL, V_LA "
+                      << initial_state[S::V_LA] << ", V_RA "
+                      << initial_state[S::V_RA] << " mL, p_VEN_PUL "
+                      << initial_state[S::p_VEN_PUL] << ", p_VEN_SYS "
+                      << initial_state[S::p_VEN_SYS] << " mmHg\n";
+        }
+      catch (const std::exception &error)
+        {
+          if (is_root)
+            std::cerr << "heartloop: run failed: " << error.what() << '\n';
+          return run_failure;
+        }
 
     // 3. Output folder, and exactly what runs: a state file is recorded by
     // its absolute path, so that the resolved scene reruns from anywhere.

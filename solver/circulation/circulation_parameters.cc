@@ -15,6 +15,7 @@ namespace solver::circulation
   namespace
   {
     using dealii::ParameterHandler;
+    using dealii::Patterns::Bool;
     using dealii::Patterns::Double;
     using dealii::Patterns::FileName;
     using dealii::Patterns::Selection;
@@ -166,6 +167,14 @@ namespace solver::circulation
                       "JSON file with the 12 state components (for example "
                       "the final_state.json of an earlier run); empty: use "
                       "the entries below");
+    prm.declare_entry("start at the 0D limit cycle",
+                      "false",
+                      Bool(),
+                      "true: run the circulation with its 0D elastance "
+                      "ventricles from this state to its limit cycle "
+                      "(1e-4, seconds) and start from the beginning of a "
+                      "beat of that cycle; the 3D ventricles of a 3D-0D "
+                      "run are then inflated to its V_LV, V_RV");
     for (unsigned i = 0; i < CirculationState::n_components; ++i)
       {
         const std::string name(CirculationState::name(i));
@@ -207,7 +216,8 @@ namespace solver::circulation
                              "must be larger than the minimum resistance");
 
     prm.enter_subsection("initial state");
-    initial_state_file = prm.get("state file");
+    initial_state_file   = prm.get("state file");
+    start_at_limit_cycle = prm.get_bool("start at the 0D limit cycle");
     for (unsigned i = 0; i < CirculationState::n_components; ++i)
       initial_state[i] = prm.get_double(std::string(CirculationState::name(i)));
     prm.leave_subsection();

@@ -43,6 +43,9 @@ namespace solver::circulation
     /// initial_state_file when that is not empty.
     CirculationState initial_state;
     std::string      initial_state_file;
+    /// Replace the initial state by the start of a beat of the 0D model's
+    /// own limit cycle (settle_circulation() in limit_cycle.h).
+    bool start_at_limit_cycle = false;
 
     static void
     declare(dealii::ParameterHandler &prm);

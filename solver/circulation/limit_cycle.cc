@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace solver::circulation
 {
@@ -75,6 +77,29 @@ namespace solver::circulation
       }
     run.blood_volume_drift =
       (circulation.total_blood_volume(run.state) - volume0) / volume0;
+    return run;
+  }
+
+  LimitCycleRun
+  settle_circulation(const CirculationParameters &parameters,
+                     const double                 period,
+                     const CirculationState      &initial)
+  {
+    const ElastanceVentricle left(parameters.left_ventricle, period);
+    const ElastanceVentricle right(parameters.right_ventricle, period);
+    constexpr unsigned       max_beats = 500;
+    LimitCycleRun            run       = run_to_limit_cycle(
+      parameters, period, left, right, initial, 0.5e-3, 1e-4, max_beats);
+    if (run.diverged)
+      throw std::runtime_error(
+        "circulation/initial state/start at the 0D limit cycle: the 0D "
+        "model diverged in beat " +
+        std::to_string(run.beats.size() + 1));
+    if (!run.converged)
+      throw std::runtime_error(
+        "circulation/initial state/start at the 0D limit cycle: the 0D "
+        "model is not periodic (1e-4) after " +
+        std::to_string(max_beats) + " beats");
     return run;
   }
 } // namespace solver::circulation

@@ -48,4 +48,19 @@ namespace solver::circulation
                      double                       time_step,
                      double                       tolerance,
                      unsigned                     max_beats);
+
+  /**
+   * The circulation run to its own limit cycle, with the 0D elastance
+   * ventricles of @p parameters standing in for the 3D ones, from
+   * @p initial at RK4 steps of 0.5 ms (the paper's Delta t) until EDV and
+   * ESV change by less than 1e-4 between beats. Its state at the start of a
+   * beat is a consistent initial state for a 3D-0D run: the blood sits
+   * where the loop's own heartbeat puts it, not where a guess put it.
+   * Throws std::runtime_error when the 0D model diverges or is not periodic
+   * within 500 beats.
+   */
+  LimitCycleRun
+  settle_circulation(const CirculationParameters &parameters,
+                     double                       heartbeat_period,
+                     const CirculationState      &initial);
 } // namespace solver::circulation

@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 using namespace solver::circulation;
 using S = CirculationState;
@@ -209,4 +211,59 @@ TEST(LimitCycle, ZeroDimensionalModelReachesItsLimitCycle)
               n,
               run.beats.back().lv_edv,
               run.beats.back().lv_esv);
+}
+
+TEST(LimitCycle, SettledCirculationIsPeriodicAndIndependentOfTheGuess)
+{
+  const auto                  parameters = default_parameters();
+  const ElastanceVentricle    lv(parameters.left_ventricle, period);
+  const ElastanceVentricle    rv(parameters.right_ventricle, period);
+  const ClosedLoopCirculation circulation(parameters, period, lv, rv);
+  const LimitCycleRun         settled =
+    settle_circulation(parameters, period, parameters.initial_state);
+  EXPECT_NEAR(circulation.total_blood_volume(settled.state),
+              circulation.total_blood_volume(parameters.initial_state),
+              1e-9);
+
+  // One more beat from the settled state repeats it.
+  const LimitCycleRun next = run_to_limit_cycle(
+    parameters, period, lv, rv, settled.state, 0.5e-3, 1e-4, 1);
+  ASSERT_EQ(next.beats.size(), 1u);
+  EXPECT_LT(settled.beats.back().largest_change(next.beats[0]), 1e-4);
+  for (unsigned i = 0; i < S::n_components; ++i)
+    EXPECT_NEAR(next.state[i],
+                settled.state[i],
+                2e-3 * (1 + std::abs(settled.state[i])))
+      << S::name(i);
+
+  // The defaults' guess holds blood in the lungs that the cycle moves to the
+  // systemic veins; another guess with the same blood volume (100 mL of the
+  // pulmonary veins moved to the systemic veins) settles to the same cycle.
+  CirculationState guess = parameters.initial_state;
+  guess[S::p_VEN_PUL] -= 100 / parameters.pulmonary_venous.capacitance;
+  guess[S::p_VEN_SYS] += 100 / parameters.systemic_venous.capacitance;
+  const LimitCycleRun other = settle_circulation(parameters, period, guess);
+  for (const unsigned i : {S::V_LA,
+                           S::V_LV,
+                           S::V_RA,
+                           S::V_RV,
+                           S::p_AR_SYS,
+                           S::p_VEN_SYS,
+                           S::p_AR_PUL,
+                           S::p_VEN_PUL})
+    EXPECT_NEAR(other.state[i], settled.state[i], 1e-2 * settled.state[i])
+      << S::name(i);
+  EXPECT_LT(settled.state[S::p_VEN_PUL],
+            parameters.initial_state[S::p_VEN_PUL]);
+  std::printf("settled in %zu beats: p_VEN_PUL %.2f mmHg (guess %.2f), "
+              "V_LV %.2f mL\n",
+              settled.beats.size(),
+              settled.state[S::p_VEN_PUL],
+              parameters.initial_state[S::p_VEN_PUL],
+              settled.state[S::V_LV]);
+
+  CirculationState broken = parameters.initial_state;
+  broken[S::p_AR_SYS]     = std::nan("");
+  EXPECT_THROW(settle_circulation(parameters, period, broken),
+               std::runtime_error);
 }

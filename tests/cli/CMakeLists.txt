@@ -288,6 +288,14 @@ add_test(NAME cli.resolved_scene_keeps_the_state_file
                  -DSCENE=${DATA}/with_state.prm
                  -DOUT=${WORK}/resolved_state -DMODE=resolved
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_traces.cmake)
+# The settled initial state: the run says where it starts, and starts there
+# (the traces' first row is the 0D limit cycle's, V_LV 131.36 mL).
+heartloop_cli_test(run_starts_at_the_0d_limit_cycle EXIT 0
+  ARGS run scenes/circulation_0d.prm --out ${WORK}/settled
+       --set "time/number of beats=1"
+       --set "circulation/initial state/start at the 0D limit cycle=true"
+  STDOUT "circulation: the 0D limit cycle \\(1e-4\\) in [0-9]+ beats; starting from V_LV 131\\.36"
+  PRESENT ${WORK}/settled/traces.csv PRESENT_MATCHES "\n0,[0-9.]+,131\\.36")
 add_test(NAME cli.two_mpi_ranks_give_the_same_run
          COMMAND ${CMAKE_COMMAND} -DHEARTLOOP=$<TARGET_FILE:heartloop>
                  -DSCENE=${PROJECT_SOURCE_DIR}/scenes/circulation_0d.prm
