@@ -79,6 +79,10 @@ namespace app
             {"apico_basal_length_mm",
              {wall[begin].apico_basal_length,
               wall[end_systole].apico_basal_length}},
+            {"base_height_mm",
+             {wall[begin].base_height, wall[end_systole].base_height}},
+            {"apex_height_mm",
+             {wall[begin].apex_height, wall[end_systole].apex_height}},
             {"wall_thickness_mm",
              {wall[begin].wall_thickness, wall[end_systole].wall_thickness}},
             {"LFS_percent", change.lfs_percent},
@@ -95,7 +99,8 @@ namespace app
                  const fs::path                              &file)
   {
     solver::io::AtomicFile out(file);
-    out.stream() << "t [s],apico-basal length [mm],LV wall thickness [mm]";
+    out.stream() << "t [s],apico-basal length [mm],base height [mm],"
+                    "LV apex height [mm],LV wall thickness [mm]";
     for (const char *s : {"S_ff", "S_ss", "S_nn"})
       for (const char *stat : {"mean", "min", "max"})
         out.stream() << ',' << s << ' ' << stat << " [kPa]";
@@ -103,6 +108,7 @@ namespace app
     for (std::size_t k = 0; k < wall.size(); ++k)
       {
         out.stream() << trace.time[k] << ',' << wall[k].apico_basal_length
+                     << ',' << wall[k].base_height << ',' << wall[k].apex_height
                      << ',' << wall[k].wall_thickness;
         for (const auto &s : wall[k].stress)
           for (const double v : s)
@@ -231,6 +237,22 @@ namespace app
                       a["RV"]["filling"].get<double>());
         md << line;
       }
+    {
+      // Which end of L moves (LFS alone does not say).
+      const auto &base = tissue["base_height_mm"];
+      const auto &apex = tissue["apex_height_mm"];
+      char        line[256];
+      std::snprintf(line,
+                    sizeof line,
+                    "\nFrom the start of the beat to end systole the base "
+                    "moves by %+.1f mm and the LV apex by %+.1f mm along the "
+                    "long axis (L %.1f -> %.1f mm).\n",
+                    base[1].get<double>() - base[0].get<double>(),
+                    apex[1].get<double>() - apex[0].get<double>(),
+                    tissue["apico_basal_length_mm"][0].get<double>(),
+                    tissue["apico_basal_length_mm"][1].get<double>());
+      md << line;
+    }
     md << "\nTotal activation time: " << activation << ".\n\n"
        << "Peak mean / min / max axial stress over the beat [kPa]:\n\n"
        << "| | peak mean | min | max |\n|---|---|---|---|\n";

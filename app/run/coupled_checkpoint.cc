@@ -19,6 +19,10 @@ namespace app
 {
   namespace
   {
+    /// Version of run.json and the rank files: 2 since the wall samples
+    /// carry the base and apex heights (2026-12-21).
+    constexpr int checkpoint_format = 2;
+
     namespace fs = std::filesystem;
     using solver::core::InputError;
 
@@ -142,7 +146,7 @@ namespace app
         nlohmann::ordered_json series = nlohmann::ordered_json::array();
         for (const auto &[t, file] : record.series)
           series.push_back({t, file});
-        const nlohmann::ordered_json run = {{"format", 1},
+        const nlohmann::ordered_json run = {{"format", checkpoint_format},
                                             {"ranks", n_ranks},
                                             {"time_s", model.time()},
                                             {"step", record.step},
@@ -229,10 +233,17 @@ namespace app
     {
       std::ifstream file(checkpoint / "run.json");
       run = nlohmann::ordered_json::parse(file, nullptr, false);
-      if (!run.is_object() || run.value("format", 0) != 1)
+      if (!run.is_object() || !run.contains("format"))
         throw InputError("--resume",
                          (checkpoint / "run.json").string() +
                            ": missing or not a heartloop checkpoint");
+      if (run.value("format", 0) != checkpoint_format)
+        throw InputError("--resume",
+                         (checkpoint / "run.json").string() +
+                           ": written by another version of heartloop "
+                           "(checkpoint format " +
+                           run["format"].dump() + ", this one reads " +
+                           std::to_string(checkpoint_format) + ")");
     }
     const unsigned n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm_);
     if (run["ranks"].get<unsigned>() != n_ranks)

@@ -181,8 +181,9 @@ namespace solver::analysis
     AssertThrow(radii[3] > 0,
                 dealii::ExcMessage("wall motion: no epicardium on the "
                                    "mid-ventricular slice"));
-    sample.apico_basal_length =
-      (base[0] / base[1] - apex_z) / metre_per_millimetre;
+    sample.base_height        = base[0] / base[1] / metre_per_millimetre;
+    sample.apex_height        = apex_z / metre_per_millimetre;
+    sample.apico_basal_length = sample.base_height - sample.apex_height;
     sample.wall_thickness =
       (radii[2] / radii[3] - radii[0] / radii[1]) / metre_per_millimetre;
 

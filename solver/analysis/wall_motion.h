@@ -15,6 +15,11 @@ namespace solver::analysis
     /// Apico-basal distance L: the mean height of the base minus the height
     /// of the LV endocardial apex (paper Sec. 4.2) [mm].
     double apico_basal_length;
+    /// Its two ends: the height (z) of the deformed base (area-weighted
+    /// mean) and of the LV endocardial apex [mm]. Which end moves is what
+    /// LFS does not say (the paper, Sec. 4.2: the base descends, the apex
+    /// stays).
+    double base_height, apex_height;
     /// LV wall thickness T on the mid-ventricular slice: mean distance of
     /// the epicardium from the LV axis minus that of the endocardium, on the
     /// lateral (free) wall [mm].

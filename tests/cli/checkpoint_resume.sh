@@ -5,6 +5,7 @@
 #     checkpoints and the records removed), resumed: traces.csv,
 #     wall_traces.csv, final_state.json and the saved states (surface VTUs)
 #     byte for byte as the reference, which heartloop render draws again;
+#     another scene, or a checkpoint of an older format, refused;
 #  3. (RANKS = 1) SIGTERM during the run: the step finishes, a checkpoint is
 #     written, exit 3; resumed: the rows up to the interrupt byte for byte,
 #     the later ones within 1e-6 (the resumed run sets up fresh
@@ -44,6 +45,15 @@ code=$?
 grep -q "entry 'coupling/substeps': is 5 here but 10 in the checkpoint" "$work/other_scene.log" \
   || fail "resuming with another scene: $(cat "$work/other_scene.log")"
 [ ! -f "$work/crashed/traces.csv" ] || fail "resuming with another scene wrote traces.csv"
+# A checkpoint of another format (an older heartloop): refused, naming it.
+cp -r "$work/crashed" "$work/old_format"
+sed -i 's/"format": *[0-9]*/"format": 1/' "$work/old_format/checkpoints/step_000002/run.json"
+$launch "$heartloop" run $scene --resume "$work/old_format" "$@" \
+  > "$work/old_format.log" 2>&1
+code=$?
+[ $code -eq 2 ] || fail "resuming an old-format checkpoint: exit $code (expected 2)"
+grep -q "run.json: written by another version of heartloop (checkpoint format 1, this one reads 2)" \
+  "$work/old_format.log" || fail "resuming an old-format checkpoint: $(cat "$work/old_format.log")"
 $launch "$heartloop" run $scene --resume "$work/crashed" "$@" \
   --set "coupling/checkpoint interval=0.002" --set "coupling/checkpoints kept=3" \
   > "$work/crashed.log" 2>&1 || fail "resumed run failed: $(tail -3 "$work/crashed.log")"

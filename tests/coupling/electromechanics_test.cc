@@ -137,6 +137,12 @@ namespace
                 radius_at(geometry.lv_epicardium) -
                   radius_at(geometry.lv_endocardium),
                 1);
+    // Its two ends: the flat base at z = h (to round-off), the apex at
+    // -c_endo (a vertex of the tetrahedra's surface: within 1 mm).
+    EXPECT_NEAR(reference.base_height, geometry.base_height, 1e-9);
+    EXPECT_NEAR(reference.apex_height, -geometry.lv_endocardium.radius_z, 1);
+    EXPECT_DOUBLE_EQ(reference.apico_basal_length,
+                     reference.base_height - reference.apex_height);
 
     const auto inflation = model.inflate_to_end_diastole();
     // Inflation stretches the wall: longer, thinner.
