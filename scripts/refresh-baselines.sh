@@ -31,7 +31,7 @@ cp "$out/fibers/images/fibers_brbm_anterior.png" "$root/tests/visual/baselines/b
 echo "refreshed tests/visual/baselines/biventricle_fibers_brbm.png"
 "$build/heartloop" run "$root/scenes/demo.prm" --out "$out/coupled" "${small[@]}" \
   --set "coupling/duration=0.015" --set "coupling/output interval=0.005" \
-  --set "ep run/prepacing beats=0" >/dev/null
+  --set "ep run/prepacing beats=0" --set "coupling/limit cycle/emulator=false" >/dev/null
 for frame in calcium displacement S_ff fibers pv_loop; do
   cp "$out/coupled/images/${frame}_0003.png" "$root/tests/visual/baselines/coupled_$frame.png"
   echo "refreshed tests/visual/baselines/coupled_$frame.png"

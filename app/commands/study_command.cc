@@ -130,16 +130,20 @@ namespace app
                 {"WT", 38}}}};
     }
 
-    /// The coarse resolution: the demo's (scenes/demo.prm), one beat
-    /// without the emulator, VTU every 50 ms and no frames.
+    /// The coarse resolution: the demo's (scenes/demo.prm: its mesh and
+    /// steps, the monolithic coupling, the beat after the limit-cycle
+    /// procedure with two 3D-0D beats before the emulators), VTU every
+    /// 50 ms and no frames.
     const std::vector<std::string> coarse_overrides = {
       "geometry/mesh size=10",
       "electrophysiology/time step=0.1",
       "coupling/ep refinements=1",
       "coupling/substeps=50",
+      "coupling/circulation coupling=monolithic",
       "coupling/output interval=0.05",
       "coupling/frames=false",
-      "coupling/limit cycle/emulator=false",
+      "coupling/limit cycle/emulator=true",
+      "coupling/limit cycle/beats before emulator=2",
       "coupling/reference configuration/tolerance=0.1",
       "coupling/saddle point/increment tolerance=1e-6",
       "mechanics/newton/residual tolerance=1e-5",
@@ -247,8 +251,9 @@ namespace app
     command
       ->add_option("--resolution",
                    options.resolution,
-                   "coarse: the demo's mesh and steps, one beat, no emulator "
-                   "(minutes per case); paper: the scenes as they are "
+                   "coarse: the demo's mesh, steps, coupling and limit-cycle "
+                   "procedure (about 30 minutes per case); paper: the scenes "
+                   "as they are "
                    "(baseline.prm: hours per case)")
       ->check(CLI::IsMember({"coarse", "paper"}));
     command->add_option("--scenes",

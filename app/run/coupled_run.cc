@@ -286,10 +286,13 @@ namespace app
                 << " mL from the unloaded geometry (LV " << unloaded[0]
                 << " mL, RV " << unloaded[1] << " mL): " << failure.what()
                 << "; choose volumes this geometry can hold";
-        // Located at the scene line that set V_LV (or --set).
-        return bad_input(
-          solver::core::InputError("circulation/initial state/V_LV",
-                                   message.str()));
+        // Located at the scene line that set V_LV (or --set), or the one
+        // that replaced it by the 0D limit cycle's.
+        return bad_input(solver::core::InputError(
+          parameters_.circulation.start_at_limit_cycle
+            ? "circulation/initial state/start at the 0D limit cycle"
+            : "circulation/initial state/V_LV",
+          message.str()));
       }
     return success;
   }

@@ -216,10 +216,12 @@ heartloop_cli_test(run_coupled_one_step EXIT 0
 heartloop_cli_test(run_demo_one_step EXIT 0
   ARGS run scenes/demo.prm --out ${WORK}/demo
        --set "coupling/duration=0.005" --set "ep run/prepacing beats=0"
+       --set "coupling/limit cycle/emulator=false"
   STDOUT "demo\n$" PRESENT ${WORK}/demo/report.md)
 heartloop_cli_test(run_coupled_unreachable_volume EXIT 2 ONE_LINE
   ARGS run scenes/demo.prm --out ${WORK}/coupled_unreachable
        --set "circulation/initial state/V_LV=400" --set "ep run/prepacing beats=0"
+       --set "circulation/initial state/start at the 0D limit cycle=false"
        --set "coupling/reference configuration/recover=false"
        --set "electrophysiology/conduction velocity/calibrate=false"
   STDERR "--set: entry .circulation/initial state/V_LV.: the end-diastolic inflation does not reach V_LV = 400 mL.*passed 50 mmHg" ABSENT ${WORK}/coupled_unreachable)
@@ -229,6 +231,7 @@ heartloop_cli_test(run_coupled_unreachable_volume EXIT 2 ONE_LINE
 heartloop_cli_test(run_coupled_diverging_newton EXIT 1
   ARGS run scenes/demo.prm --out ${WORK}/coupled_diverging
        --set "coupling/duration=0.01" --set "ep run/prepacing beats=0"
+       --set "coupling/limit cycle/emulator=false"
        --set "coupling/reference configuration/recover=false"
        --set "activation/maximum tension=1e9"
   STDERR "run failed: coupling: .*t = 0.* s.*outputs so far in"
@@ -246,6 +249,7 @@ heartloop_cli_test(study_without_its_scenes EXIT 2 ONE_LINE
 heartloop_cli_test(study_fiber_methods_one_step EXIT 0
   ARGS study fiber-methods --out ${WORK}/study_fibers
        --set "coupling/duration=0.005" --set "ep run/prepacing beats=0"
+       --set "coupling/limit cycle/emulator=false"
        --set "coupling/reference configuration/recover=false"
   STDOUT "study_fibers\n$"
   PRESENT ${WORK}/study_fibers/study.md

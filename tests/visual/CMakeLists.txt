@@ -135,7 +135,7 @@ set_tests_properties(visual.render_saved_vtu_unknown_field PROPERTIES FIXTURES_R
 add_test(NAME visual.render_coupled
          COMMAND heartloop run scenes/demo.prm --out ${WORK}/coupled ${SMALL}
                  --set "coupling/duration=0.015" --set "coupling/output interval=0.005"
-                 --set "ep run/prepacing beats=0"
+                 --set "ep run/prepacing beats=0" --set "coupling/limit cycle/emulator=false"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(visual.render_coupled PROPERTIES FIXTURES_SETUP coupled_frames LABELS visual)
 foreach(frame calcium displacement S_ff fibers pv_loop)
