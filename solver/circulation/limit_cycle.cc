@@ -87,9 +87,14 @@ namespace solver::circulation
   {
     const ElastanceVentricle left(parameters.left_ventricle, period);
     const ElastanceVentricle right(parameters.right_ventricle, period);
-    constexpr unsigned       max_beats = 500;
-    LimitCycleRun            run       = run_to_limit_cycle(
-      parameters, period, left, right, initial, 0.5e-3, 1e-4, max_beats);
+    LimitCycleRun            run = run_to_limit_cycle(parameters,
+                                           period,
+                                           left,
+                                           right,
+                                           initial,
+                                           settling_time_step,
+                                           settling_tolerance,
+                                           settling_max_beats);
     if (run.diverged)
       throw std::runtime_error(
         "circulation/initial state/start at the 0D limit cycle: the 0D "
@@ -99,7 +104,7 @@ namespace solver::circulation
       throw std::runtime_error(
         "circulation/initial state/start at the 0D limit cycle: the 0D "
         "model is not periodic (1e-4) after " +
-        std::to_string(max_beats) + " beats");
+        std::to_string(settling_max_beats) + " beats");
     return run;
   }
 } // namespace solver::circulation

@@ -49,15 +49,21 @@ namespace solver::circulation
                      double                       tolerance,
                      unsigned                     max_beats);
 
+  /// How settle_circulation() runs: RK4 steps of the paper's Delta t
+  /// [s], the beat-to-beat tolerance on EDV and ESV, the most beats.
+  constexpr double   settling_time_step = 0.5e-3;
+  constexpr double   settling_tolerance = 1e-4;
+  constexpr unsigned settling_max_beats = 500;
+
   /**
    * The circulation run to its own limit cycle, with the 0D elastance
    * ventricles of @p parameters standing in for the 3D ones, from
-   * @p initial at RK4 steps of 0.5 ms (the paper's Delta t) until EDV and
-   * ESV change by less than 1e-4 between beats. Its state at the start of a
+   * @p initial at RK4 steps of settling_time_step until EDV and ESV change
+   * by less than settling_tolerance between beats. Its state at the start of a
    * beat is a consistent initial state for a 3D-0D run: the blood sits
    * where the loop's own heartbeat puts it, not where a guess put it.
    * Throws std::runtime_error when the 0D model diverges or is not periodic
-   * within 500 beats.
+   * within settling_max_beats.
    */
   LimitCycleRun
   settle_circulation(const CirculationParameters &parameters,

@@ -226,8 +226,14 @@ TEST(LimitCycle, SettledCirculationIsPeriodicAndIndependentOfTheGuess)
               1e-9);
 
   // One more beat from the settled state repeats it.
-  const LimitCycleRun next = run_to_limit_cycle(
-    parameters, period, lv, rv, settled.state, 0.5e-3, 1e-4, 1);
+  const LimitCycleRun next = run_to_limit_cycle(parameters,
+                                                period,
+                                                lv,
+                                                rv,
+                                                settled.state,
+                                                settling_time_step,
+                                                settling_tolerance,
+                                                1);
   ASSERT_EQ(next.beats.size(), 1u);
   EXPECT_LT(settled.beats.back().largest_change(next.beats[0]), 1e-4);
   for (unsigned i = 0; i < S::n_components; ++i)
