@@ -130,10 +130,11 @@ namespace app
                 {"WT", 38}}}};
     }
 
-    /// The coarse resolution: the demo's (scenes/demo.prm: its mesh and
-    /// steps, the monolithic coupling, the beat after the limit-cycle
-    /// procedure with two 3D-0D beats before the emulators), VTU every
-    /// 50 ms and no frames.
+    /// The coarse resolution: the demo's mesh, steps and monolithic
+    /// coupling (scenes/demo.prm), from the circulation's settled 0D state;
+    /// two 3D-0D beats, the second reported beside its change from the
+    /// first (the limit-cycle procedure would add a third 3D beat, 50 %
+    /// more per case); VTU every 50 ms and no frames.
     const std::vector<std::string> coarse_overrides = {
       "geometry/mesh size=10",
       "electrophysiology/time step=0.1",
@@ -142,12 +143,11 @@ namespace app
       "coupling/circulation coupling=monolithic",
       "coupling/output interval=0.05",
       "coupling/frames=false",
-      "coupling/limit cycle/emulator=true",
-      "coupling/limit cycle/beats before emulator=2",
+      "coupling/limit cycle/emulator=false",
       "coupling/reference configuration/tolerance=0.1",
       "coupling/saddle point/increment tolerance=1e-6",
       "mechanics/newton/residual tolerance=1e-5",
-      "time/number of beats=1"};
+      "time/number of beats=2"};
 
     /// The measured row of a case from its biomarkers.json.
     std::map<std::string, double>
@@ -169,6 +169,22 @@ namespace app
           row["SV" + s]       = b["SV_mL"];
           row["EF" + s]       = b["EF_percent"];
           row["P" + s]        = b["peak_pressure_mmHg"];
+        }
+      // The largest relative change of EDV or ESV from the beat before
+      // (issue: a reported beat says how far from periodic it is).
+      if (json.contains("beat_to_beat_relative_change"))
+        {
+          double change = 0;
+          for (const char *v : {"LV", "RV"})
+            for (const char *w : {"EDV", "ESV"})
+              {
+                const auto c = json["beat_to_beat_relative_change"]
+                                 .value(v, nlohmann::json::object())
+                                 .value(w, nlohmann::json());
+                if (c.is_number())
+                  change = std::max(change, std::abs(c.get<double>()));
+              }
+          row["beat-to-beat"] = 100 * change;
         }
       if (json.contains("tissue"))
         {
@@ -251,10 +267,10 @@ namespace app
     command
       ->add_option("--resolution",
                    options.resolution,
-                   "coarse: the demo's mesh, steps, coupling and limit-cycle "
-                   "procedure (about 30 minutes per case); paper: the scenes "
-                   "as they are "
-                   "(baseline.prm: hours per case)")
+                   "coarse: the demo's mesh, steps and coupling, two beats, "
+                   "the second reported (about 20 minutes per case on 2 "
+                   "ranks); paper: the scenes as they are (baseline.prm: "
+                   "hours per case)")
       ->check(CLI::IsMember({"coarse", "paper"}));
     command->add_option("--scenes",
                         options.scenes,
@@ -275,6 +291,10 @@ namespace app
                    "case whose folder exists in --out, so a study can be run "
                    "in parts")
       ->delimiter(',');
+    command->add_flag("--tables-only",
+                      options.tables_only,
+                      "run nothing: write study.md, study.json and the plots "
+                      "from the case folders already in --out");
     return command;
   }
 
@@ -310,7 +330,7 @@ namespace app
 
     // 1. The runs, one after the other.
     int status = success;
-    for (std::size_t k = 0; k < cases.size(); ++k)
+    for (std::size_t k = 0; k < cases.size() && !options.tables_only; ++k)
       {
         if (!options.only_cases.empty() &&
             std::find(options.only_cases.begin(),
@@ -340,23 +360,26 @@ namespace app
       return status;
 
     // 2. The tables: the run beside the paper, per case.
-    std::vector<std::string> columns = options.study == "cross-fibers"
-                                         ? std::vector<std::string>{"EF_LV",
-                                                                    "EF_RV",
-                                                                    "SV_LV",
-                                                                    "SV_RV",
-                                                                    "LFS",
-                                                                    "WT"}
-                                         : std::vector<std::string>{"EDV_LV",
-                                                                    "EDV_RV",
-                                                                    "ESV_LV",
-                                                                    "ESV_RV",
-                                                                    "EF_LV",
-                                                                    "EF_RV",
-                                                                    "P_LV",
-                                                                    "P_RV",
-                                                                    "LFS",
-                                                                    "WT"};
+    std::vector<std::string> columns =
+      options.study == "cross-fibers"
+        ? std::vector<std::string>{"EF_LV",
+                                   "EF_RV",
+                                   "SV_LV",
+                                   "SV_RV",
+                                   "LFS",
+                                   "WT",
+                                   "beat-to-beat"}
+        : std::vector<std::string>{"EDV_LV",
+                                   "EDV_RV",
+                                   "ESV_LV",
+                                   "ESV_RV",
+                                   "EF_LV",
+                                   "EF_RV",
+                                   "P_LV",
+                                   "P_RV",
+                                   "LFS",
+                                   "WT",
+                                   "beat-to-beat"};
     const std::map<std::string, std::string> units = {{"EF_LV", "%"},
                                                       {"EF_RV", "%"},
                                                       {"SV_LV", "mL"},
@@ -368,7 +391,8 @@ namespace app
                                                       {"ESV_LV", "mL"},
                                                       {"ESV_RV", "mL"},
                                                       {"P_LV", "mmHg"},
-                                                      {"P_RV", "mmHg"}};
+                                                      {"P_RV", "mmHg"},
+                                                      {"beat-to-beat", "%"}};
     std::ostringstream                       md;
     nlohmann::ordered_json                   json;
     json["study"]      = options.study;
@@ -378,7 +402,9 @@ namespace app
        << "Each cell: this run / the paper ("
        << (options.study == "cross-fibers" ? "Tables 2 and 3" : "Table 4")
        << "; the paper's Zygote heart at h = 3 mm, three beats after the "
-          "limit-cycle procedure). Not tuned to the paper's values.";
+          "limit-cycle procedure). Not tuned to the paper's values. "
+          "beat-to-beat: the largest relative change of EDV or ESV (LV, RV) "
+          "from the beat before the reported one.";
     if (options.resolution == "coarse")
       {
         md << " Coarse: every case with the overrides";

@@ -20,6 +20,9 @@ namespace app
     /// Cases to run ("i", "drbm", ...); empty: all. The tables show every
     /// case whose folder exists, so a study can be run in parts.
     std::vector<std::string> only_cases;
+    /// Run nothing: write the tables from the case folders in --out (the
+    /// parts of a study run at different times, or on other machines).
+    bool tables_only = false;
   };
 
   CLI::App *
