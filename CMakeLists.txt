@@ -51,7 +51,7 @@ endfunction()
 # ---- solver -----------------------------------------------------------------
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 add_library(heartloop_io STATIC solver/io/atomic_file.cc solver/io/binary_archive.cc solver/io/surface_vtu.cc solver/io/text_file.cc
-                               solver/io/vtu_surface_reader.cc)
+                               solver/io/vtk_messages.cc solver/io/vtu_surface_reader.cc)
 heartloop_setup_plain_target(heartloop_io)
 target_link_libraries(heartloop_io PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 

@@ -16,6 +16,7 @@
 #include "app/commands/tune_cv_command.h"
 #include "app/exit_codes.h"
 #include "app/version.h"
+#include "solver/core/printable.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -25,6 +26,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <sstream>
 #include <string>
 
@@ -107,67 +109,87 @@ main(int argc, char **argv)
     }
   catch (const CLI::ParseError &error)
     {
-      std::cerr << "heartloop: error: " << error.what()
+      std::cerr << "heartloop: error: "
+                << solver::core::printable(error.what())
                 << " (see heartloop --help)\n";
       return app::bad_input;
     }
 
   // 3. Dispatch. Commands that touch 3D fields start MPI (the fields are
-  //    distributed, the 0D state is replicated on every rank).
-  if (run->parsed())
+  //    distributed, the 0D state is replicated on every rank). Each command
+  //    reports its own errors; what escapes one is still a one-line
+  //    message and exit 1, never an abort.
+  const auto dispatch = [&]() -> int {
+    if (run->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::run(run_options);
+      }
+    if (mesh->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::mesh(mesh_options);
+      }
+    if (fibers->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::fibers(fibers_options);
+      }
+    if (ep->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::ep(ep_options);
+      }
+    if (tune_cv->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::tune_cv(tune_cv_options);
+      }
+    if (niederer->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::niederer(niederer_options);
+      }
+    if (land2015->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::land2015(land2015_options);
+      }
+    if (mechanics->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::mechanics(mechanics_options);
+      }
+    if (study->parsed())
+      {
+        dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+        return app::study(study_options);
+      }
+    if (params->parsed())
+      return app::print_params(params_options);
+    if (render->parsed())
+      return app::render_frame(render_options);
+    if (compare->parsed())
+      return app::compare(compare_options);
+    if (movie->parsed())
+      return app::make_movie(movie_options);
+    if (replay->parsed())
+      return app::replay(replay_options);
+    return app::bad_input;
+  };
+  try
     {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::run(run_options);
+      return dispatch();
     }
-  if (mesh->parsed())
+  catch (const std::bad_alloc &)
     {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::mesh(mesh_options);
+      std::cerr << "heartloop: error: out of memory\n";
+      return app::run_failure;
     }
-  if (fibers->parsed())
+  catch (const std::exception &error)
     {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::fibers(fibers_options);
+      std::cerr << "heartloop: error: " << solver::core::printable(error.what())
+                << '\n';
+      return app::run_failure;
     }
-  if (ep->parsed())
-    {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::ep(ep_options);
-    }
-  if (tune_cv->parsed())
-    {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::tune_cv(tune_cv_options);
-    }
-  if (niederer->parsed())
-    {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::niederer(niederer_options);
-    }
-  if (land2015->parsed())
-    {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::land2015(land2015_options);
-    }
-  if (mechanics->parsed())
-    {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::mechanics(mechanics_options);
-    }
-  if (study->parsed())
-    {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      return app::study(study_options);
-    }
-  if (params->parsed())
-    return app::print_params(params_options);
-  if (render->parsed())
-    return app::render_frame(render_options);
-  if (compare->parsed())
-    return app::compare(compare_options);
-  if (movie->parsed())
-    return app::make_movie(movie_options);
-  if (replay->parsed())
-    return app::replay(replay_options);
-  return app::bad_input;
 }

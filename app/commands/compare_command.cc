@@ -1,5 +1,6 @@
 // The compare command: SSIM score, thresholded pixel count, difference image.
 #include "app/commands/compare_command.h"
+#include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
 
@@ -29,6 +30,7 @@ namespace app
       ->add_option("--threshold",
                    options.threshold,
                    "largest accepted score 1 - SSIM")
+      ->check(finite_number)
       ->check(CLI::Range(0.0, 2.0))
       ->capture_default_str();
     command->add_option("--diff",

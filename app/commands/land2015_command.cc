@@ -2,6 +2,7 @@
 // plot per problem and the markdown report. Every run uses all ranks; runs
 // are sequential, so their wall times can be compared.
 #include "app/commands/land2015_command.h"
+#include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
 
@@ -355,12 +356,13 @@ namespace app
       ->add_option("--bulk-ratio",
                    options.bulk_ratio,
                    "kappa / C of the refinement x degree grid (default 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
     command
       ->add_option("--bulk-moduli",
                    options.bulk_moduli,
                    "kappa [Pa] of the study on the middle mesh with Q2 "
                    "(default: 1e2, 1e3, 1e4 times C)")
+      ->check(positive_number)
       ->delimiter(',');
     command
       ->add_option("--load-steps",

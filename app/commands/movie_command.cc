@@ -1,5 +1,6 @@
 // Movies of a run's frames through ffmpeg.
 #include "app/commands/movie_command.h"
+#include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
 #include "render/backends/png_file.h"
@@ -8,12 +9,15 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fcntl.h>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <regex>
+#include <stdexcept>
 #include <unistd.h>
 #include <vector>
 
@@ -87,7 +91,8 @@ namespace app
     }
 
     /// Runs @p argv (argv[0] looked up in PATH) with stdout and stderr into
-    /// @p log; the exit code, or -1 if it cannot be started.
+    /// @p log; the exit code, -1 if the program is not on PATH. Throws if
+    /// the log cannot be written or the program cannot be started otherwise.
     int
     run_program(const std::vector<std::string> &argv, const fs::path &log)
     {
@@ -95,20 +100,28 @@ namespace app
       for (const auto &a : argv)
         args.push_back(const_cast<char *>(a.c_str()));
       args.push_back(nullptr);
+      const int log_fd =
+        ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (log_fd < 0)
+        throw std::runtime_error(log.string() + ": cannot write (" +
+                                 std::strerror(errno) + ")");
       posix_spawn_file_actions_t actions;
       posix_spawn_file_actions_init(&actions);
-      posix_spawn_file_actions_addopen(
-        &actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_adddup2(&actions, 1, 2);
+      posix_spawn_file_actions_adddup2(&actions, log_fd, 1);
+      posix_spawn_file_actions_adddup2(&actions, log_fd, 2);
       pid_t     pid = 0;
       const int failed =
         posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
       posix_spawn_file_actions_destroy(&actions);
-      if (failed != 0)
+      ::close(log_fd);
+      if (failed == ENOENT)
         return -1;
+      if (failed != 0)
+        throw std::runtime_error(std::string("cannot start ") + args[0] + " (" +
+                                 std::strerror(failed) + ")");
       int status = 0;
       if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status))
-        return -1;
+        throw std::runtime_error(std::string(args[0]) + " did not exit");
       return WEXITSTATUS(status);
     }
   } // namespace
@@ -138,6 +151,7 @@ namespace app
       ->check(CLI::IsMember({"baseline"}))
       ->excludes(field);
     command->add_option("--fps", options.fps, "frames per second (default 10)")
+      ->check(finite_number)
       ->check(CLI::Range(0.1, 120.0));
     command->add_option(
       "--out",
@@ -175,6 +189,18 @@ namespace app
                     ": a frame series is letters, digits and _");
     const std::string name =
       options.layout.empty() ? options.field : options.layout;
+    if (!options.output.empty())
+      {
+        const fs::path out(options.output);
+        const fs::path parent =
+          out.parent_path().empty() ? fs::path(".") : out.parent_path();
+        if (fs::is_directory(out))
+          return refuse("--out " + out.string() +
+                        ": a folder; name the movie file (NAME.mp4)");
+        if (!fs::is_directory(parent) || ::access(parent.c_str(), W_OK) != 0)
+          return refuse("--out " + out.string() + ": cannot write in " +
+                        parent.string() + " (missing or not writable)");
+      }
 
     // 1. The frames, numbered without gaps from the first.
     const std::vector<std::string> series =
@@ -201,7 +227,31 @@ namespace app
                         "others (a run interrupted while writing them?)");
       }
 
-    // 2. Panels of the layout.
+    // 2. Every frame readable and of one size: ffmpeg would drop a
+    //    truncated one and write a shorter movie without a word.
+    for (const auto &s : frames)
+      {
+        unsigned width = 0, height = 0;
+        for (const auto &[number, file] : s)
+          try
+            {
+              const render::Image image = render::read_png(file);
+              if (width == 0)
+                std::tie(width, height) = std::pair(image.width, image.height);
+              else if (image.width != width || image.height != height)
+                return refuse(
+                  file.string() + ": " + std::to_string(image.width) + " x " +
+                  std::to_string(image.height) +
+                  " px, the series' first frame " + std::to_string(width) +
+                  " x " + std::to_string(height));
+            }
+          catch (const render::PngError &error)
+            {
+              return refuse(error.what());
+            }
+      }
+
+    // 3. Panels of the layout.
     fs::create_directories(run / "movies");
     fs::path pattern = images / (series[0] + "_%04d.png");
     unsigned start   = frames[0].begin()->first;
@@ -234,7 +284,7 @@ namespace app
           }
       }
 
-    // 3. ffmpeg, into a temporary name renamed when complete.
+    // 4. ffmpeg, into a temporary name renamed when complete.
     const fs::path movie   = options.output.empty()
                                ? run / "movies" / (name + ".mp4")
                                : fs::path(options.output);
@@ -242,26 +292,35 @@ namespace app
     const fs::path log     = movie.string() + ".ffmpeg.log";
     char           rate[32];
     std::snprintf(rate, sizeof rate, "%g", options.fps);
-    const int code = run_program({"ffmpeg",
-                                  "-y",
-                                  "-loglevel",
-                                  "error",
-                                  "-framerate",
-                                  rate,
-                                  "-start_number",
-                                  std::to_string(start),
-                                  "-i",
-                                  pattern.string(),
-                                  "-vf",
-                                  "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
-                                  "-c:v",
-                                  "libx264",
-                                  "-pix_fmt",
-                                  "yuv420p",
-                                  "-movflags",
-                                  "+faststart",
-                                  partial.string()},
-                                 log);
+    int code = 0;
+    try
+      {
+        code = run_program({"ffmpeg",
+                            "-y",
+                            "-loglevel",
+                            "error",
+                            "-framerate",
+                            rate,
+                            "-start_number",
+                            std::to_string(start),
+                            "-i",
+                            pattern.string(),
+                            "-vf",
+                            "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
+                            "-c:v",
+                            "libx264",
+                            "-pix_fmt",
+                            "yuv420p",
+                            "-movflags",
+                            "+faststart",
+                            partial.string()},
+                           log);
+      }
+    catch (const std::exception &error)
+      {
+        std::cerr << "heartloop: error: " << error.what() << '\n';
+        return run_failure;
+      }
     if (code == -1)
       {
         std::cerr << "heartloop: error: ffmpeg not found on PATH: install it "

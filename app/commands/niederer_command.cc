@@ -2,6 +2,7 @@
 // markdown table. Every run uses all ranks; runs are sequential, so their
 // wall times can be compared.
 #include "app/commands/niederer_command.h"
+#include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
 
@@ -89,9 +90,11 @@ namespace app
       ->add_option("--dx",
                    options.dx,
                    "node spacings [mm] (default: the scene's)")
+      ->check(positive_number)
       ->delimiter(',');
     command
       ->add_option("--dt", options.dt, "time steps [ms] (default: the scene's)")
+      ->check(positive_number)
       ->delimiter(',');
     command
       ->add_option("--calibrated",
@@ -99,6 +102,7 @@ namespace app
                    "node spacings [mm] of extra rows whose conductivities are "
                    "calibrated to the spacing and time step (targets: the "
                    "benchmark's conductivities on a converged strand)")
+      ->check(positive_number)
       ->delimiter(',');
     command->add_option("--out",
                         options.output_directory,

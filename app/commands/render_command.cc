@@ -1,5 +1,6 @@
 // Frames after the run: VTU -> outer surface -> SurfaceRenderer -> PNG.
 #include "app/commands/render_command.h"
+#include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
 
@@ -63,6 +64,7 @@ namespace app
       ->add_option("--range",
                    options.range,
                    "colour range MIN,MAX (default: the data range)")
+      ->check(finite_number)
       ->delimiter(',')
       ->expected(2);
     command->add_flag("--slice",
@@ -219,6 +221,12 @@ namespace app
   int
   render_frame(const RenderOptions &options)
   {
+    if (options.range.size() == 2 && !(options.range[0] < options.range[1]))
+      {
+        std::cerr << "heartloop: error: --range " << options.range[0] << ','
+                  << options.range[1] << ": MIN must be below MAX\n";
+        return bad_input;
+      }
     if (std::filesystem::is_directory(options.vtu_file))
       return render_run_frames(options);
     if (!options.size.empty() || !options.frames.empty())

@@ -173,8 +173,13 @@ namespace app
     if (parameters.coupling.enabled)
       try
         {
-          return run_coupled(
-            scene, parameters, initial_state, options.scene_file, out, resume);
+          return run_coupled(scene,
+                             parameters,
+                             initial_state,
+                             options.scene_file,
+                             options.overrides,
+                             out,
+                             resume);
         }
       catch (const std::exception &error)
         {

@@ -1,6 +1,7 @@
 // The conductivity calibration over element sizes: tables of sigma and the
 // velocities reached (solver/ep/conduction_velocity.h).
 #include "app/commands/tune_cv_command.h"
+#include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
 #include "app/scene/heartloop_parameters.h"
@@ -74,6 +75,7 @@ namespace app
                    options.sizes,
                    "EP element sizes [mm] (default: the scene's EP mesh, its "
                    "mean edge length)")
+      ->check(positive_number)
       ->delimiter(',');
     command->add_option("--out",
                         options.output_directory,

@@ -53,6 +53,22 @@ namespace app
       return json;
     }
 
+    /// @p word as one shell word: as it is if it holds no character a shell
+    /// treats specially, else in single quotes.
+    std::string
+    shell_quoted(const std::string &word)
+    {
+      if (!word.empty() &&
+          word.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopq"
+                                 "rstuvwxyz0123456789_./=:,+-@%") ==
+            std::string::npos)
+        return word;
+      std::string quoted = "'";
+      for (const char c : word)
+        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return quoted + "'";
+    }
+
     /// The steps of length @p interval [s] at time step @p dt (at least 1).
     unsigned
     steps_in(const double interval, const double dt)
@@ -65,12 +81,14 @@ namespace app
                          const HeartloopParameters &parameters,
                          const CirculationState    &initial_state,
                          std::string                scene_file,
+                         std::vector<std::string>   overrides,
                          fs::path                   out,
                          const bool                 resume)
       : scene_(scene)
       , parameters_(parameters)
       , initial_state_(initial_state)
       , scene_file_(std::move(scene_file))
+      , overrides_(std::move(overrides))
       , out_(std::move(out))
       , resume_(resume)
       , comm_(MPI_COMM_WORLD)
@@ -508,11 +526,20 @@ namespace app
       {
         char when[64];
         std::snprintf(when, sizeof when, "%.4g", model_->time());
+        // The command as it can be pasted: same ranks, same --set.
+        const unsigned n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm_);
+        std::string    resume =
+          n_ranks > 1
+               ? "mpirun -np " + std::to_string(n_ranks) + " heartloop run "
+               : "heartloop run ";
+        resume += shell_quoted(scene_file_);
+        for (const auto &assignment : overrides_)
+          resume += " --set " + shell_quoted(assignment);
+        resume += " --resume " + shell_quoted(out_.string());
         say(std::string("interrupted (signal ") +
             std::to_string(SignalFlag::signal()) + ") at t = " + when +
             " s; checkpoint and outputs so far in " + out_.string() +
-            "; continue with: heartloop run " + scene_file_ + " --resume " +
-            out_.string());
+            "; continue with: " + resume);
         return interrupted;
       }
     if (is_root_)
@@ -521,14 +548,21 @@ namespace app
   }
 
   int
-  run_coupled(solver::core::Scene       &scene,
-              const HeartloopParameters &parameters,
-              const CirculationState    &initial_state,
-              const std::string         &scene_file,
-              const fs::path            &out,
-              const bool                 resume)
+  run_coupled(solver::core::Scene            &scene,
+              const HeartloopParameters      &parameters,
+              const CirculationState         &initial_state,
+              const std::string              &scene_file,
+              const std::vector<std::string> &overrides,
+              const fs::path                 &out,
+              const bool                      resume)
   {
-    return CoupledRun(scene, parameters, initial_state, scene_file, out, resume)
+    return CoupledRun(scene,
+                      parameters,
+                      initial_state,
+                      scene_file,
+                      overrides,
+                      out,
+                      resume)
       .run();
   }
 } // namespace app

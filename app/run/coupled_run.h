@@ -49,6 +49,7 @@ namespace app
                const HeartloopParameters                   &parameters,
                const solver::circulation::CirculationState &initial_state,
                std::string                                  scene_file,
+               std::vector<std::string>                     overrides,
                std::filesystem::path                        out,
                bool                                         resume = false);
     ~CoupledRun();
@@ -100,6 +101,7 @@ namespace app
     const HeartloopParameters                  &parameters_;
     const solver::circulation::CirculationState initial_state_;
     const std::string                           scene_file_;
+    const std::vector<std::string>              overrides_; ///< --set, in order
     const std::filesystem::path                 out_;
     const bool                                  resume_;
     const MPI_Comm                              comm_;
@@ -129,6 +131,7 @@ namespace app
               const HeartloopParameters                   &parameters,
               const solver::circulation::CirculationState &initial_state,
               const std::string                           &scene_file,
+              const std::vector<std::string>              &overrides,
               const std::filesystem::path                 &out,
               bool                                         resume = false);
 } // namespace app

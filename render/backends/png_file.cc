@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <string>
 
 namespace render
 {
@@ -21,6 +22,17 @@ namespace render
     if (!png_image_begin_read_from_file(&png, file.c_str()))
       throw PngError(file.string() + ": not a readable PNG (" + png.message +
                      ")");
+    // A few bytes of header can declare gigapixels; refuse what heartloop
+    // never writes before allocating it (render's --width/--height: 8000).
+    if (png.width > max_png_side || png.height > max_png_side)
+      {
+        png_image_free(&png);
+        throw PngError(file.string() + ": declares " +
+                       std::to_string(png.width) + " x " +
+                       std::to_string(png.height) + " px, above the " +
+                       std::to_string(max_png_side) + " x " +
+                       std::to_string(max_png_side) + " heartloop reads");
+      }
     png.format = PNG_FORMAT_RGBA;
     Image image(png.width, png.height);
     if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr))

@@ -17,7 +17,13 @@ namespace render
     using std::runtime_error::runtime_error;
   };
 
-  /// Reads any PNG libpng understands, converted to RGBA8. Throws PngError.
+  /// The largest side read_png accepts [px]: heartloop renders at most 8000
+  /// px a side, and a layout of several frames stays below this.
+  inline constexpr unsigned max_png_side = 16384;
+
+  /// Reads any PNG libpng understands, converted to RGBA8; one declaring a
+  /// side above max_png_side is refused before its pixels are allocated.
+  /// Throws PngError.
   Image
   read_png(const std::filesystem::path &file);
 

@@ -1,6 +1,10 @@
 // One-line formatting of input errors: "file:line: entry 'x': message".
 #include "solver/core/input_error.h"
 
+#include "solver/core/printable.h"
+
+#include <cstdio>
+
 namespace solver::core
 {
   namespace
@@ -17,10 +21,32 @@ namespace solver::core
       if (!text.empty())
         text += ": ";
       if (!entry.empty())
-        text += "entry '" + entry + "': ";
-      return text + message;
+        text += "entry '" + printable(entry, 200) + "': ";
+      return printable(text + message);
     }
   } // namespace
+
+  std::string
+  printable(const std::string &text, const std::size_t limit)
+  {
+    std::string result;
+    for (std::size_t i = 0; i < text.size(); ++i)
+      {
+        if (result.size() >= limit)
+          return result + "... (" + std::to_string(text.size() - i) +
+                 " more bytes)";
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c < 0x20 || c == 0x7f)
+          {
+            char escaped[8];
+            std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+            result += escaped;
+          }
+        else
+          result += text[i];
+      }
+    return result;
+  }
 
   InputError::InputError(std::string    file,
                          const unsigned line,

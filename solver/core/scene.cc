@@ -3,6 +3,7 @@
 #include "solver/core/scene.h"
 
 #include "solver/core/input_error.h"
+#include "solver/core/printable.h"
 #include "solver/io/text_file.h"
 
 #include <deal.II/base/patterns.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -208,9 +210,13 @@ namespace solver::core
       throw InputError(source, 0, "", "cannot open scene file");
 
     std::vector<unsigned> opened_at;
-    const std::size_t     outer_depth = subsection.size();
-    std::string           raw, statement;
-    unsigned              line = 0, statement_line = 0;
+    // An entry set twice in one file keeps one value silently (the JSON
+    // reader refuses the same); a file that includes another may override
+    // the included file's entries, which is what includes are for.
+    std::map<std::string, unsigned> first_set_at;
+    const std::size_t               outer_depth = subsection.size();
+    std::string                     raw, statement;
+    unsigned                        line = 0, statement_line = 0;
     while (std::getline(in, raw))
       {
         ++line;
@@ -276,6 +282,15 @@ namespace solver::core
                                statement_line,
                                "",
                                "expected 'set <entry> = <value>'");
+            const std::string path =
+              join(subsection, trim(rest.substr(0, equal)));
+            const auto first = first_set_at.emplace(path, statement_line);
+            if (!first.second)
+              throw InputError(source,
+                               statement_line,
+                               path,
+                               "set twice in this file (first on line " +
+                                 std::to_string(first.first->second) + ")");
             set_entry(subsection,
                       trim(rest.substr(0, equal)),
                       trim(rest.substr(equal + 1)),
@@ -370,6 +385,21 @@ namespace solver::core
                          line_of(error.byte == 0 ? 0 : error.byte - 1),
                          "",
                          "malformed JSON");
+      }
+    catch (const nlohmann::json::out_of_range &error)
+      {
+        // "number overflow parsing '1e999'": no offset, so the number is
+        // looked up in the text for its line.
+        const std::string what  = error.what();
+        const auto        open  = what.find('\'');
+        const auto        close = what.rfind('\'');
+        const auto        at    = open == std::string::npos || close <= open
+                                    ? std::string::npos
+                                    : text.find(what.substr(open + 1, close - open - 1));
+        throw InputError(source,
+                         at == std::string::npos ? 0 : line_of(at),
+                         "",
+                         "a number out of the range of a double");
       }
     if (!tree.is_object())
       throw InputError(source, 1, "", "a JSON scene must be an object");
@@ -469,7 +499,8 @@ namespace solver::core
       throw InputError(where.source,
                        where.line,
                        path,
-                       "value '" + value + "' is not allowed, expected " +
+                       "value '" + printable(value, 80) +
+                         "' is not allowed, expected " +
                          readable_pattern(entry->second.pattern_description));
 
     for (const auto &s : subsection)

@@ -122,7 +122,15 @@ namespace solver::geometry
         {
           index_of[node_tags[i]] = static_cast<unsigned>(i);
           for (unsigned d = 0; d < 3; ++d)
-            mesh.coordinates.push_back(scale * xyz[3 * i + d]);
+            {
+              // gmsh reads "nan" and "inf" as numbers; a mesh of them would
+              // run on as NaN and report every volume as null.
+              if (!std::isfinite(scale * xyz[3 * i + d]))
+                throw core::InputError("geometry/mesh file",
+                                       "node " + std::to_string(node_tags[i]) +
+                                         " has a non-finite coordinate");
+              mesh.coordinates.push_back(scale * xyz[3 * i + d]);
+            }
         }
       std::vector<std::size_t> element_tags, element_nodes;
       gmsh::model::mesh::getElementsByType(5, element_tags, element_nodes);
@@ -224,7 +232,10 @@ namespace solver::geometry
         }
       catch (const std::string &gmsh_message)
         {
-          mesh.error = "geometry/source|gmsh: " + gmsh_message;
+          mesh.error = p.source == BiventricleParameters::Source::file
+                         ? "geometry/mesh file|'" + p.mesh_file +
+                             "': gmsh cannot read it (" + gmsh_message + ")"
+                         : "geometry/mesh size|gmsh: " + gmsh_message;
         }
       return mesh;
     }

@@ -2,6 +2,8 @@
 // renamed over the target, so a reader never sees half a file.
 #include "solver/io/surface_vtu.h"
 
+#include "solver/io/vtk_messages.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -87,13 +89,16 @@ namespace solver::io
     };
     if (!std::filesystem::is_regular_file(file))
       fail("no such file");
+    const VtkMessages                    vtk_messages;
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(file.c_str());
     reader->Update();
     vtkUnstructuredGrid *grid = reader->GetOutput();
     if (reader->GetErrorCode() != 0 || grid == nullptr ||
         grid->GetPoints() == nullptr)
-      fail("not a readable VTU");
+      fail("not a readable VTU" + (vtk_messages.first().empty()
+                                     ? std::string()
+                                     : " (" + vtk_messages.first() + ")"));
 
     QuadSurface surface;
     surface.points.resize(grid->GetNumberOfPoints());
@@ -106,6 +111,14 @@ namespace solver::io
         const vtkIdType *ids = nullptr;
         vtkIdType        n   = 0;
         grid->GetCellPoints(c, n, ids);
+        if (n != 4)
+          fail("cell " + std::to_string(c) + " has " + std::to_string(n) +
+               " points, not 4");
+        for (vtkIdType k = 0; k < 4; ++k)
+          if (ids[k] < 0 || ids[k] >= grid->GetNumberOfPoints())
+            fail("cell " + std::to_string(c) + " refers to point " +
+                 std::to_string(ids[k]) + ", the file has " +
+                 std::to_string(grid->GetNumberOfPoints()) + " points");
         surface.quads.push_back({{static_cast<unsigned>(ids[0]),
                                   static_cast<unsigned>(ids[1]),
                                   static_cast<unsigned>(ids[2]),
@@ -114,8 +127,15 @@ namespace solver::io
     vtkCellData *cells = grid->GetCellData();
     for (int a = 0; a < cells->GetNumberOfArrays(); ++a)
       {
-        vtkDataArray *array  = cells->GetArray(a);
-        auto         &values = surface.cell_data[array->GetName()];
+        vtkDataArray *array = cells->GetArray(a);
+        if (array == nullptr || array->GetName() == nullptr)
+          continue;
+        if (array->GetNumberOfTuples() != grid->GetNumberOfCells())
+          fail(std::string("cell array '") + array->GetName() + "' has " +
+               std::to_string(array->GetNumberOfTuples()) +
+               " values, the file " + std::to_string(grid->GetNumberOfCells()) +
+               " cells");
+        auto &values = surface.cell_data[array->GetName()];
         for (vtkIdType c = 0; c < array->GetNumberOfTuples(); ++c)
           values.push_back(static_cast<int>(array->GetComponent(c, 0)));
       }
@@ -123,7 +143,14 @@ namespace solver::io
     for (int a = 0; a < point_data->GetNumberOfArrays(); ++a)
       {
         vtkDataArray *array = point_data->GetArray(a);
-        const int     n     = array->GetNumberOfComponents();
+        if (array == nullptr || array->GetName() == nullptr)
+          continue;
+        if (array->GetNumberOfTuples() != grid->GetNumberOfPoints())
+          fail(std::string("point array '") + array->GetName() + "' has " +
+               std::to_string(array->GetNumberOfTuples()) +
+               " values, the file " +
+               std::to_string(grid->GetNumberOfPoints()) + " points");
+        const int n = array->GetNumberOfComponents();
         if (n != 1 && n != 3)
           fail(std::string("point array '") + array->GetName() + "' has " +
                std::to_string(n) + " components (1 or 3 expected)");

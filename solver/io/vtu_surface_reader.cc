@@ -4,7 +4,8 @@
 // return every face of every cell).
 #include "solver/io/vtu_surface_reader.h"
 
-#include <vtkCell.h>
+#include "solver/io/vtk_messages.h"
+
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -14,12 +15,31 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace solver::io
 {
   namespace
   {
     using Face = std::vector<unsigned>; // merged point ids, in cell order
+
+    /// The number of points of a cell type read here; 0: not drawn.
+    std::size_t
+    points_of(const int type)
+    {
+      switch (type)
+        {
+          case VTK_HEXAHEDRON:
+            return 8;
+          case VTK_TETRA:
+          case VTK_QUAD:
+            return 4;
+          case VTK_TRIANGLE:
+            return 3;
+          default:
+            return 0;
+        }
+    }
 
     /// Faces of a cell as VTK numbers its points.
     std::vector<Face>
@@ -54,13 +74,22 @@ namespace solver::io
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error))
       throw std::runtime_error(file.string() + ": file not found");
+    const VtkMessages                    vtk_messages;
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     if (reader->CanReadFile(file.c_str()) == 0)
       throw std::runtime_error(file.string() + ": not a readable VTU file");
     reader->SetFileName(file.c_str());
     reader->Update();
     vtkUnstructuredGrid *grid = reader->GetOutput();
-    if (grid == nullptr || grid->GetNumberOfCells() == 0)
+    // VTK also complains about files it reads well (information keys it
+    // does not know), so its messages explain a failure, not define one.
+    if (reader->GetErrorCode() != 0 || grid == nullptr ||
+        (grid->GetNumberOfCells() == 0 && !vtk_messages.first().empty()))
+      throw std::runtime_error(
+        file.string() + ": not a readable VTU file" +
+        (vtk_messages.first().empty() ? std::string()
+                                      : " (" + vtk_messages.first() + ")"));
+    if (grid->GetNumberOfCells() == 0)
       throw std::runtime_error(file.string() + ": no cells to draw");
 
     // 1. Merge points with equal coordinates; keep the first's data.
@@ -85,13 +114,33 @@ namespace solver::io
     // 2. Faces that belong to one cell only, oriented away from its centre.
     std::map<Face, std::pair<unsigned, Face>>
       count; // sorted -> (uses, oriented)
+    // A file is input: its connectivity is checked before it is followed.
+    const vtkIdType n_points = grid->GetNumberOfPoints();
     for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
       {
-        vtkCell              *cell = grid->GetCell(c);
+        const int         type     = grid->GetCellType(c);
+        const std::size_t expected = points_of(type);
+        vtkIdType         n_ids    = 0;
+        const vtkIdType  *ids      = nullptr;
+        grid->GetCellPoints(c, n_ids, ids);
+        if (expected == 0)
+          continue;
+        if (static_cast<std::size_t>(n_ids) != expected)
+          throw std::runtime_error(
+            file.string() + ": cell " + std::to_string(c) + " of type " +
+            std::to_string(type) + " has " + std::to_string(n_ids) +
+            " points, not " + std::to_string(expected));
         std::vector<unsigned> p;
-        for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
-          p.push_back(merged_id[cell->GetPointId(k)]);
-        for (const Face &face : faces_of(grid->GetCellType(c), p))
+        for (vtkIdType k = 0; k < n_ids; ++k)
+          {
+            if (ids[k] < 0 || ids[k] >= n_points)
+              throw std::runtime_error(
+                file.string() + ": cell " + std::to_string(c) +
+                " refers to point " + std::to_string(ids[k]) +
+                ", the file has " + std::to_string(n_points) + " points");
+            p.push_back(merged_id[ids[k]]);
+          }
+        for (const Face &face : faces_of(type, p))
           {
             Face key = face;
             std::sort(key.begin(), key.end());
@@ -113,6 +162,11 @@ namespace solver::io
         vtkDataArray *array = data->GetArray(a);
         if (array == nullptr || array->GetName() == nullptr)
           continue;
+        if (array->GetNumberOfTuples() != n_points)
+          throw std::runtime_error(
+            file.string() + ": point array '" + array->GetName() + "' has " +
+            std::to_string(array->GetNumberOfTuples()) + " values, the file " +
+            std::to_string(n_points) + " points");
         const unsigned components =
           static_cast<unsigned>(array->GetNumberOfComponents());
         result.n_components[array->GetName()] = components;

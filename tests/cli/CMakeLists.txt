@@ -102,6 +102,10 @@ heartloop_cli_test(run_out_is_a_file EXIT 2 ONE_LINE
   ARGS run scenes/circulation_0d.prm --out ${WORK}/a_file
   STDERR "--out .*a_file: exists and is not a folder")
 
+# A --set value with a newline: one line, the newline escaped.
+heartloop_cli_test(run_set_value_with_control_bytes EXIT 2 ONE_LINE
+  ARGS run scenes/circulation_0d.prm --out ${WORK}/control_bytes --set "time/number of beats=1\n2"
+  STDERR "value '1\\\\x0a2'" ABSENT ${WORK}/control_bytes)
 heartloop_cli_test(run_json_scene EXIT 0
   ARGS run ${DATA}/short.json --out ${WORK}/json_scene
   STDOUT "json_scene\n$" PRESENT ${WORK}/json_scene/biomarkers.json)
@@ -119,6 +123,12 @@ heartloop_cli_test(mesh_inverted EXIT 2 ONE_LINE
 heartloop_cli_test(mesh_missing_file EXIT 2 ONE_LINE
   ARGS mesh ${DATA}/mesh_file.prm --out ${WORK}/mesh_missing_file --set "geometry/mesh file=nope.msh"
   STDERR "entry 'geometry/mesh file': 'nope.msh' not found" ABSENT ${WORK}/mesh_missing_file)
+heartloop_cli_test(mesh_non_finite_node EXIT 2 ONE_LINE
+  ARGS mesh ${DATA}/mesh_file.prm --out ${WORK}/mesh_nan --set "geometry/mesh file=${DATA}/nan_node.msh"
+  STDERR "entry 'geometry/mesh file': node 3 has a non-finite coordinate" ABSENT ${WORK}/mesh_nan)
+heartloop_cli_test(mesh_garbled_file EXIT 2 ONE_LINE
+  ARGS mesh ${DATA}/mesh_file.prm --out ${WORK}/mesh_garbled --set "geometry/mesh file=${DATA}/garbled.msh"
+  STDERR "entry 'geometry/mesh file': '.*garbled.msh': gmsh cannot read it" ABSENT ${WORK}/mesh_garbled)
 heartloop_cli_test(mesh_too_coarse EXIT 2 ONE_LINE
   ARGS mesh scenes/biventricle.prm --out ${WORK}/mesh_coarse --set "geometry/mesh size=12"
   STDERR "entry 'geometry/mesh size': must be at most the LV wall thickness" ABSENT ${WORK}/mesh_coarse)
@@ -254,6 +264,18 @@ heartloop_cli_test(study_fiber_methods_one_step EXIT 0
   STDOUT "study_fibers\n$"
   PRESENT ${WORK}/study_fibers/study.md
   PRESENT_MATCHES "EDV_LV .mL.*[|] D-RBM [|] - / 137 [|].*[|] B-RBM [|].*[|] R-RBM [|].*pv_loops_lv.png")
+# The tables of a study run in parts: --tables-only reads the case folders
+# already in --out (one here, D-RBM, with a beat-to-beat change of 4 %: the
+# largest of |0.01|, |-0.04|, |0.02|, a null skipped) and runs nothing.
+add_test(NAME cli.study_tables_only_parts
+         COMMAND ${CMAKE_COMMAND} -E copy_directory ${DATA}/study_parts ${WORK}/study_parts)
+set_tests_properties(cli.study_tables_only_parts PROPERTIES LABELS cli FIXTURES_SETUP study_parts)
+heartloop_cli_test(study_tables_only EXIT 0
+  ARGS study fiber-methods --tables-only --out ${WORK}/study_parts
+  STDOUT "study_parts\n$" ABSENT ${WORK}/study_parts/brbm
+  PRESENT ${WORK}/study_parts/study.md
+  PRESENT_MATCHES "beat-to-beat .%. [|]\n.*[|] D-RBM [|] 137.0 / 137 [|].* 21.0 / 21 [|] 41.0 / 41 [|] 4.0 / - [|]\n[|] B-RBM [|] - / 145 [|]")
+set_tests_properties(cli.study_tables_only PROPERTIES FIXTURES_REQUIRED study_parts)
 heartloop_cli_test(params_of_baseline EXIT 0 ARGS params scenes/cross_fibers_i.prm
   STDOUT "set n_s += 0.3.*set emulator += true")
 heartloop_cli_test(run_coupled_bad_ep_levels EXIT 2 ONE_LINE
@@ -274,6 +296,26 @@ heartloop_cli_test(compare_missing_file EXIT 2 ONE_LINE
 heartloop_cli_test(compare_not_png EXIT 2 ONE_LINE
   ARGS compare scenes/circulation_0d.prm tests/visual/baselines/pv_loop.png
   STDERR "not a readable PNG")
+# Numbers on the command line are finite (CLI11's ranges let NaN through),
+# spacings and steps above zero, a colour range ordered: refused with exit 2
+# before anything is written.
+heartloop_cli_test(compare_threshold_nan EXIT 2 ONE_LINE
+  ARGS compare tests/visual/baselines/pv_loop.png tests/visual/baselines/pv_loop.png --threshold nan
+  STDERR "--threshold.*not a finite number")
+heartloop_cli_test(niederer_zero_spacing EXIT 2 ONE_LINE
+  ARGS niederer --dx 0.1,0 --out ${WORK}/niederer_zero
+  STDERR "--dx.*not a finite number above zero" ABSENT ${WORK}/niederer_zero)
+heartloop_cli_test(render_range_reversed EXIT 2 ONE_LINE
+  ARGS render ${DATA} --range 5,1 --out ${WORK}/range_reversed
+  STDERR "--range 5,1: MIN must be below MAX" ABSENT ${WORK}/range_reversed)
+heartloop_cli_test(render_range_infinite EXIT 2 ONE_LINE
+  ARGS render ${DATA} --range 0,inf --out ${WORK}/range_infinite
+  STDERR "--range.*not a finite number" ABSENT ${WORK}/range_infinite)
+# A 65-byte PNG that declares 100000 x 100000 px: refused from its header,
+# not allocated (40 GB) and aborted on.
+heartloop_cli_test(compare_png_declaring_gigapixels EXIT 2 ONE_LINE
+  ARGS compare ${DATA}/declares_gigapixels.png tests/visual/baselines/pv_loop.png
+  STDERR "declares_gigapixels.png: declares 100000 x 100000 px, above the 16384 x 16384 heartloop reads")
 heartloop_cli_test(compare_same EXIT 0
   ARGS compare tests/visual/baselines/pv_loop.png tests/visual/baselines/pv_loop.png
   STDOUT "score \\(1 - SSIM\\) = 0 .*PASS")
@@ -374,8 +416,28 @@ heartloop_cli_test(movie_without_ffmpeg EXIT 1 ONE_LINE
   ARGS movie ${WORK}/demo --field calcium --out ${WORK}/no_ffmpeg.mp4
   STDERR "ffmpeg not found on PATH" ABSENT ${WORK}/no_ffmpeg.mp4)
 set_tests_properties(cli.movie_without_ffmpeg PROPERTIES ENVIRONMENT "PATH=/nonexistent")
+# --out checked before anything is written; a truncated frame refused
+# (ffmpeg would drop it and write a shorter movie).
+heartloop_cli_test(movie_out_is_a_folder EXIT 2 ONE_LINE
+  ARGS movie ${WORK}/demo --field calcium --out ${WORK}
+  STDERR "--out .*: a folder; name the movie file")
+heartloop_cli_test(movie_out_in_a_missing_folder EXIT 2 ONE_LINE
+  ARGS movie ${WORK}/demo --field calcium --out ${WORK}/no_such_folder/m.mp4
+  STDERR "--out .*m.mp4: cannot write in .*no_such_folder .missing or not writable." ABSENT ${WORK}/no_such_folder)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.movie_truncated_frame_folder
+         COMMAND Python3::Interpreter -c
+                 "import glob, os, shutil, sys; src, dst = sys.argv[1:3]; shutil.rmtree(dst, True); os.makedirs(dst + '/images'); frames = sorted(glob.glob(src + '/images/calcium_*.png')); [shutil.copy(f, dst + '/images') for f in frames]; last = dst + '/images/' + os.path.basename(frames[-1]); data = open(last, 'rb').read(); open(last, 'wb').write(data[:len(data) // 2])"
+                 ${WORK}/demo ${WORK}/movie_truncated)
+set_tests_properties(cli.movie_truncated_frame_folder PROPERTIES LABELS cli
+                     FIXTURES_REQUIRED demo_frames FIXTURES_SETUP truncated_frame)
+heartloop_cli_test(movie_truncated_frame EXIT 2 ONE_LINE
+  ARGS movie ${WORK}/movie_truncated --field calcium
+  STDERR "calcium_[0-9]+[.]png: " ABSENT ${WORK}/movie_truncated/movies)
+set_tests_properties(cli.movie_truncated_frame PROPERTIES FIXTURES_REQUIRED truncated_frame)
 set_tests_properties(cli.movie_baseline_layout cli.movie_one_series cli.movie_unknown_series
-                     cli.movie_without_ffmpeg PROPERTIES FIXTURES_REQUIRED demo_frames)
+                     cli.movie_without_ffmpeg cli.movie_out_is_a_folder
+                     cli.movie_out_in_a_missing_folder PROPERTIES FIXTURES_REQUIRED demo_frames)
 
 # heartloop render RUN_DIR (identity with the run's frames: tests/visual):
 # other settings; bad input.
@@ -399,7 +461,6 @@ set_tests_properties(cli.render_run_other_settings
                      cli.render_run_bad_size PROPERTIES FIXTURES_REQUIRED demo_frames)
 
 # heartloop replay: the server's protocol and safety (no browser), bad input.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.replay_server
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/replay_server.py
                  $<TARGET_FILE:heartloop> ${WORK}/demo)

@@ -7,7 +7,8 @@
 #     byte for byte as the reference, which heartloop render draws again;
 #     another scene, or a checkpoint of an older format, refused;
 #  3. (RANKS = 1) SIGTERM during the run: the step finishes, a checkpoint is
-#     written, exit 3; resumed: the rows up to the interrupt byte for byte,
+#     written, exit 3; resumed with the command the message prints (the
+#     run's --set included): the rows up to the interrupt byte for byte,
 #     the later ones within 1e-6 (the resumed run sets up fresh
 #     preconditioners where the uninterrupted one kept its own).
 #   sh checkpoint_resume.sh HEARTLOOP WORK RANKS
@@ -93,7 +94,13 @@ wait $pid; code=$?
 grep -q "interrupted (signal 15) at t = .*--resume" "$work/signalled.log" || fail "no interrupt message"
 stopped=$(cat "$work/signalled/checkpoints/latest") || fail "no checkpoint after SIGTERM"
 rows=$(wc -l < "$work/signalled/traces.csv")
-"$heartloop" run $scene --resume "$work/signalled" "$@" --set "coupling/checkpoint interval=0" \
+# The command the message prints, run as printed (its --set included).
+resume=$(sed -n 's/.*; continue with: heartloop run //p' "$work/signalled.log")
+case "$resume" in
+  *"--set 'coupling/checkpoint interval=0' --resume "*) ;;
+  *) fail "the printed resume command lacks the run's --set: $resume" ;;
+esac
+eval "\"\$heartloop\" run $resume" \
   > "$work/resumed.log" 2>&1 || fail "resume after SIGTERM failed: $(tail -3 "$work/resumed.log")"
 head -n "$rows" "$work/reference/traces.csv" > "$work/a.csv"
 head -n "$rows" "$work/signalled/traces.csv" > "$work/b.csv"

@@ -1,6 +1,7 @@
 // Scenes: values reach the handler; every kind of bad input is refused with
 // its file, line and entry; the printed scene reads back to the same values.
 #include "solver/core/input_error.h"
+#include "solver/core/printable.h"
 #include "solver/core/scene.h"
 
 #include <gtest/gtest.h>
@@ -121,6 +122,53 @@ TEST(Scene, StructuralErrors)
   EXPECT_EQ(error_reading("extra_end.prm", "end\n").line(), 1u);
 }
 
+// An entry set twice in one .prm is refused (one value would be lost, as
+// the JSON reader refuses a key twice); a file may override what it
+// includes, and the last value wins.
+TEST(Scene, EntrySetTwiceInOneFileIsRefusedButIncludesMayOverride)
+{
+  const InputError e =
+    error_reading("twice.prm",
+                  "subsection time\n  set time step = 0.001\nend\n"
+                  "subsection time\n  set time step = 0.002\nend\n");
+  EXPECT_EQ(e.line(), 5u);
+  EXPECT_EQ(e.entry(), "time/time step");
+  EXPECT_NE(std::string(e.what()).find("set twice in this file (first on "
+                                       "line 2)"),
+            std::string::npos);
+
+  write("included.prm", "subsection time\n  set time step = 0.001\nend\n");
+  Scene scene(declare);
+  scene.read(write("including.prm",
+                   "include included.prm\n"
+                   "subsection time\n  set time step = 0.002\nend\n"));
+  auto &prm = scene.handler();
+  prm.enter_subsection("time");
+  EXPECT_EQ(prm.get_double("time step"), 0.002);
+  prm.leave_subsection();
+}
+
+// Input echoed in a message cannot break its line or the terminal: control
+// bytes escaped, a long value cut.
+TEST(Scene, MessagesEscapeControlBytesAndCutLongValues)
+{
+  const std::string value = "\x1b[31m" + std::string(1 << 20, '7') + "\r";
+  const InputError  e =
+    error_reading("long.prm",
+                  "subsection time\n  set number of beats = " + value +
+                    "\nend\n");
+  const std::string what = e.what();
+  EXPECT_EQ(what.find('\x1b'), std::string::npos);
+  EXPECT_EQ(what.find('\r'), std::string::npos);
+  EXPECT_NE(what.find("value '\\x1b[31m777"), std::string::npos) << what;
+  EXPECT_LT(what.size(), 400u);
+  EXPECT_NE(what.find("more bytes)"), std::string::npos) << what;
+
+  EXPECT_EQ(solver::core::printable(std::string("a\nb\0c", 5)),
+            "a\\x0ab\\x00c");
+  EXPECT_EQ(solver::core::printable("abcdef", 3), "abc... (3 more bytes)");
+}
+
 TEST(Scene, MissingFile)
 {
   Scene scene(declare);
@@ -157,6 +205,16 @@ TEST(Scene, JsonScenesAndTheirErrors)
     error_reading("syntax.json",
                   "{\n  \"time\": {\n    \"time step\": 0.1,,\n  }\n}\n");
   EXPECT_EQ(syntax.line(), 3u);
+  // A number beyond a double: the file and the line, not the library's
+  // own text.
+  const InputError overflow =
+    error_reading("overflow.json",
+                  "{\n  \"time\": {\n    \"time step\": 1e999\n  }\n}\n");
+  EXPECT_EQ(overflow.line(), 3u);
+  EXPECT_NE(std::string(overflow.what())
+              .find("overflow.json:3: a number out of the range of a double"),
+            std::string::npos)
+    << overflow.what();
 }
 
 TEST(Scene, OverridesAreCheckedToo)

@@ -237,13 +237,11 @@ namespace
       "");
   }
 
-  TEST(SurfaceVtu, MalformedFilesNameIt)
+  /// A VTU of strip() in @p folder, cut in half (cut.vtu).
+  fs::path
+  cut_in_half(const fs::path &folder)
   {
-    const TemporaryFolder folder;
-    // Not XML at all; a VTU cut in half.
-    const fs::path garbage = folder.path() / "garbage.vtu";
-    std::ofstream(garbage) << "this is not a VTK file\n";
-    const fs::path whole = folder.path() / "whole.vtu";
+    const fs::path whole = folder / "whole.vtu";
     solver::io::write_surface_vtu(whole, strip());
     std::string text;
     {
@@ -251,8 +249,18 @@ namespace
       text.assign(std::istreambuf_iterator<char>(in),
                   std::istreambuf_iterator<char>());
     }
-    const fs::path cut = folder.path() / "cut.vtu";
+    const fs::path cut = folder / "cut.vtu";
     std::ofstream(cut, std::ios::binary) << text.substr(0, text.size() / 2);
+    return cut;
+  }
+
+  TEST(SurfaceVtu, MalformedFilesNameIt)
+  {
+    const TemporaryFolder folder;
+    // Not XML at all; a VTU cut in half.
+    const fs::path garbage = folder.path() / "garbage.vtu";
+    std::ofstream(garbage) << "this is not a VTK file\n";
+    const fs::path cut = cut_in_half(folder.path());
 
     for (const fs::path &file : {garbage, cut})
       {
@@ -267,6 +275,65 @@ namespace
         EXPECT_NE(triangle_error.find(file.string()), std::string::npos)
           << file << ": " << triangle_error;
       }
+  }
+
+  // VTK's own multi-line, coloured messages stay off the terminal; the
+  // error names the file and says, on one line, what VTK found.
+  TEST(SurfaceVtu, VtkMessagesBecomeOneLine)
+  {
+    const TemporaryFolder folder;
+    const fs::path        cut = cut_in_half(folder.path());
+    for (const bool quads : {true, false})
+      {
+        testing::internal::CaptureStderr();
+        const std::string error =
+          quads
+            ? error_of(
+                [](const fs::path &f) { solver::io::read_surface_vtu(f); }, cut)
+            : error_of(
+                [](const fs::path &f) { solver::io::read_vtu_surface(f); },
+                cut);
+        EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+        EXPECT_NE(error.find(cut.string()), std::string::npos) << error;
+        EXPECT_NE(error.find("vtkXML"), std::string::npos) << error;
+        EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+        EXPECT_EQ(error.find("0x"), std::string::npos) << error;
+      }
+  }
+
+  // Connectivity is input too: a cell naming a point past the file's
+  // points, or a hexahedron with four points, is refused by name.
+  TEST(VtuSurfaceReader, ConnectivityPastThePointsIsRefused)
+  {
+    const std::vector<std::array<double, 3>> points = {{{0, 0, 0}},
+                                                       {{1, 0, 0}},
+                                                       {{0, 1, 0}},
+                                                       {{0, 0, 1}}};
+    const TemporaryFolder                    folder;
+    const fs::path                           past = folder.path() / "past.vtu";
+    std::ofstream(past) << ascii_vtu(points, {{0, 1, 2, 99}}, {10}, "");
+    const std::string error =
+      error_of([](const fs::path &f) { solver::io::read_vtu_surface(f); },
+               past);
+    EXPECT_NE(error.find(past.string() +
+                         ": cell 0 refers to point 99, the file has 4 points"),
+              std::string::npos)
+      << error;
+
+    const fs::path short_cell = folder.path() / "short.vtu";
+    std::ofstream(short_cell) << ascii_vtu(points, {{0, 1, 2, 3}}, {12}, "");
+    EXPECT_NE(
+      error_of([](const fs::path &f) { solver::io::read_vtu_surface(f); },
+               short_cell)
+        .find("cell 0 of type 12 has 4 points, not 8"),
+      std::string::npos);
+
+    const fs::path quad = folder.path() / "quad_past.vtu";
+    std::ofstream(quad) << ascii_vtu(points, {{0, 1, 2, 7}}, {9}, "");
+    EXPECT_NE(
+      error_of([](const fs::path &f) { solver::io::read_surface_vtu(f); }, quad)
+        .find("cell 0 refers to point 7, the file has 4 points"),
+      std::string::npos);
   }
 
   TEST(SurfaceVtu, UnwritableFileNamesIt)
