@@ -109,8 +109,7 @@ main(int argc, char **argv)
     }
   catch (const CLI::ParseError &error)
     {
-      std::cerr << "heartloop: error: "
-                << solver::core::printable(error.what())
+      std::cerr << "heartloop: error: " << solver::core::printable(error.what())
                 << " (see heartloop --help)\n";
       return app::bad_input;
     }

@@ -3,7 +3,6 @@
 #include "solver/io/vtk_messages.h"
 
 #include <vtkLogger.h>
-#include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkSmartPointer.h>
 
@@ -17,9 +16,15 @@ namespace solver::io
     class CollectingWindow : public vtkOutputWindow
     {
     public:
+      /// What vtkStandardNewMacro would write (the macros end without a
+      /// semicolon, which neither -Wpedantic nor clang-format accepts).
       static CollectingWindow *
-      New();
-      vtkTypeMacro(CollectingWindow, vtkOutputWindow)
+      New()
+      {
+        auto *window = new CollectingWindow;
+        window->InitializeObjectBase();
+        return window;
+      }
 
       void
       DisplayText(const char *text) override
@@ -30,7 +35,6 @@ namespace solver::io
 
       std::string collected;
     };
-    vtkStandardNewMacro(CollectingWindow)
 
     /// The window VTK wrote to before, restored by the destructor.
     vtkSmartPointer<vtkOutputWindow>  previous;
