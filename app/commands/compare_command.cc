@@ -3,6 +3,7 @@
 #include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
+#include "app/scene/scene_loading.h"
 
 #include "render/backends/png_file.h"
 #include "render/compare/image_comparison.h"
@@ -50,6 +51,15 @@ namespace app
   int
   compare(const CompareOptions &options)
   {
+    if (!options.difference_file.empty())
+      if (const std::string problem =
+            output_problem(options.difference_file, false);
+          !problem.empty())
+        {
+          std::cerr << "heartloop: error: --diff " << options.difference_file
+                    << ": " << problem << '\n';
+          return bad_input;
+        }
     render::Image a, b;
     try
       {

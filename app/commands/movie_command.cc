@@ -3,6 +3,7 @@
 #include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
+#include "app/scene/scene_loading.h"
 #include "render/backends/png_file.h"
 
 #include <spawn.h>
@@ -191,15 +192,13 @@ namespace app
       options.layout.empty() ? options.field : options.layout;
     if (!options.output.empty())
       {
-        const fs::path out(options.output);
-        const fs::path parent =
-          out.parent_path().empty() ? fs::path(".") : out.parent_path();
-        if (fs::is_directory(out))
-          return refuse("--out " + out.string() +
-                        ": a folder; name the movie file (NAME.mp4)");
-        if (!fs::is_directory(parent) || ::access(parent.c_str(), W_OK) != 0)
-          return refuse("--out " + out.string() + ": cannot write in " +
-                        parent.string() + " (missing or not writable)");
+        const fs::path    out(options.output);
+        const std::string problem = output_problem(out, false);
+        if (!problem.empty())
+          return refuse("--out " + out.string() + ": " + problem +
+                        (problem == "is a folder"
+                           ? " (name the movie file, NAME.mp4)"
+                           : ""));
       }
 
     // 1. The frames, numbered without gaps from the first.

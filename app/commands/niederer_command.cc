@@ -5,6 +5,7 @@
 #include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
+#include "app/scene/scene_loading.h"
 
 #include "render/backends/figure_renderer.h"
 #include "render/backends/png_file.h"
@@ -24,6 +25,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 namespace app
 {
@@ -159,6 +161,17 @@ namespace app
                            : fs::path(options.output_directory);
     const fs::path report =
       options.report.empty() ? out / "niederer.md" : fs::path(options.report);
+    for (const auto &[option, target, folder] :
+         {std::tuple<std::string, fs::path, bool>{"--out", out, true},
+          {"--report", report, false}})
+      if (const std::string problem = output_problem(target, folder);
+          !problem.empty())
+        {
+          if (is_root)
+            std::cerr << "heartloop: error: " << option << ' '
+                      << target.string() << ": " << problem << '\n';
+          return bad_input;
+        }
 
     try
       {

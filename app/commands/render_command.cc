@@ -3,6 +3,7 @@
 #include "app/commands/option_checks.h"
 
 #include "app/exit_codes.h"
+#include "app/scene/scene_loading.h"
 
 #include "app/outputs/run_folder.h"
 #include "app/outputs/size_option.h"
@@ -177,6 +178,9 @@ namespace app
         frames = parse_frames(options.frames, run->n_states());
         out    = options.output.empty() ? run->folder() / "rendered"
                                         : fs::path(options.output);
+        if (const std::string problem = output_problem(out, true);
+            !problem.empty())
+          throw std::runtime_error("--out " + out.string() + ": " + problem);
       }
     catch (const std::exception &error)
       {
@@ -237,6 +241,13 @@ namespace app
       }
     const std::string output =
       options.output.empty() ? "frame.png" : options.output;
+    if (const std::string problem = output_problem(output, false);
+        !problem.empty())
+      {
+        std::cerr << "heartloop: error: --out " << output << ": " << problem
+                  << '\n';
+        return bad_input;
+      }
     solver::io::TriangleSurface surface;
     try
       {

@@ -7,6 +7,7 @@
 #include "app/outputs/circulation_plots.h"
 #include "app/run/coupled_run.h"
 #include "app/scene/heartloop_parameters.h"
+#include "app/scene/scene_loading.h"
 
 #include "render/backends/figure_renderer.h"
 #include "render/backends/png_file.h"
@@ -155,11 +156,11 @@ namespace app
                     "rerun it");
     if (resume && !fs::is_directory(out, ignored))
       return refuse("no such folder");
-    if (fs::exists(out, ignored) && !fs::is_directory(out, ignored))
+    if (const std::string problem = output_problem(out, true); !problem.empty())
       {
         if (is_root)
-          std::cerr << "heartloop: error: --out " << out.string()
-                    << ": exists and is not a folder\n";
+          std::cerr << "heartloop: error: --out " << out.string() << ": "
+                    << problem << '\n';
         return bad_input;
       }
     if (!parameters.circulation.initial_state_file.empty())

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <unistd.h>
 
 namespace app
 {
@@ -66,19 +67,46 @@ namespace app
                        const std::string     &command,
                        std::filesystem::path &folder)
   {
-    namespace fs = std::filesystem;
-    folder       = given.empty()
-                     ? fs::path("out") / fs::path(scene_file).stem() / command
-                     : fs::path(given);
-    std::error_code ignored;
-    if (fs::exists(folder, ignored) && !fs::is_directory(folder, ignored))
+    namespace fs              = std::filesystem;
+    folder                    = given.empty()
+                                  ? fs::path("out") / fs::path(scene_file).stem() / command
+                                  : fs::path(given);
+    const std::string problem = output_problem(folder, true);
+    if (!problem.empty())
       {
         if (is_root())
-          std::cerr << "heartloop: error: --out " << folder.string()
-                    << ": exists and is not a folder\n";
+          std::cerr << "heartloop: error: --out " << folder.string() << ": "
+                    << problem << '\n';
         return false;
       }
     return true;
+  }
+
+  std::string
+  output_problem(const std::filesystem::path &target, const bool folder)
+  {
+    namespace fs = std::filesystem;
+    std::error_code ignored;
+    const bool      is_folder = fs::is_directory(target, ignored);
+    if (fs::exists(target, ignored) && folder != is_folder)
+      return folder ? "exists and is not a folder" : "is a folder";
+    // A file goes into a folder that exists; a folder is made with its
+    // missing parents, in the nearest ancestor that exists.
+    if (!folder &&
+        !fs::is_directory(target.parent_path().empty() ? fs::path(".")
+                                                       : target.parent_path(),
+                          ignored))
+      return "no folder " + target.parent_path().string();
+    fs::path ancestor = folder && is_folder ? target : target.parent_path();
+    while (!ancestor.empty() && !fs::exists(ancestor, ignored))
+      ancestor = ancestor.parent_path();
+    if (ancestor.empty())
+      ancestor = ".";
+    if (!fs::is_directory(ancestor, ignored))
+      return ancestor.string() + " is not a folder";
+    if (::access(ancestor.c_str(), W_OK) != 0)
+      return "cannot write in " + ancestor.string();
+    return "";
   }
 
   void

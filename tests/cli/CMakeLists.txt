@@ -106,6 +106,17 @@ heartloop_cli_test(run_out_is_a_file EXIT 2 ONE_LINE
 heartloop_cli_test(run_set_value_with_control_bytes EXIT 2 ONE_LINE
   ARGS run scenes/circulation_0d.prm --out ${WORK}/control_bytes --set "time/number of beats=1\n2"
   STDERR "value '1\\\\x0a2'" ABSENT ${WORK}/control_bytes)
+# An output under a file: refused before anything is computed, naming the
+# option (run, mesh, compare --diff, render, niederer: one helper).
+heartloop_cli_test(run_out_under_a_file EXIT 2 ONE_LINE
+  ARGS run scenes/circulation_0d.prm --out ${WORK}/a_file/run
+  STDERR "--out .*a_file/run: .*a_file is not a folder")
+heartloop_cli_test(compare_diff_under_a_file EXIT 2 ONE_LINE
+  ARGS compare tests/visual/baselines/pv_loop.png tests/visual/baselines/pv_loop.png --diff ${WORK}/a_file/d.png
+  STDERR "--diff .*a_file/d.png: no folder .*a_file")
+heartloop_cli_test(niederer_out_under_a_file EXIT 2 ONE_LINE
+  ARGS niederer --out ${WORK}/a_file/n --dx 0.5 --dt 0.05
+  STDERR "--out .*a_file/n: .*a_file is not a folder")
 heartloop_cli_test(run_json_scene EXIT 0
   ARGS run ${DATA}/short.json --out ${WORK}/json_scene
   STDOUT "json_scene\n$" PRESENT ${WORK}/json_scene/biomarkers.json)
@@ -420,10 +431,10 @@ set_tests_properties(cli.movie_without_ffmpeg PROPERTIES ENVIRONMENT "PATH=/none
 # (ffmpeg would drop it and write a shorter movie).
 heartloop_cli_test(movie_out_is_a_folder EXIT 2 ONE_LINE
   ARGS movie ${WORK}/demo --field calcium --out ${WORK}
-  STDERR "--out .*: a folder; name the movie file")
+  STDERR "--out .*: is a folder .name the movie file, NAME.mp4.")
 heartloop_cli_test(movie_out_in_a_missing_folder EXIT 2 ONE_LINE
   ARGS movie ${WORK}/demo --field calcium --out ${WORK}/no_such_folder/m.mp4
-  STDERR "--out .*m.mp4: cannot write in .*no_such_folder .missing or not writable." ABSENT ${WORK}/no_such_folder)
+  STDERR "--out .*m.mp4: no folder .*no_such_folder\n$" ABSENT ${WORK}/no_such_folder)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.movie_truncated_frame_folder
          COMMAND Python3::Interpreter -c
