@@ -52,12 +52,11 @@ namespace app
   compare(const CompareOptions &options)
   {
     if (!options.difference_file.empty())
-      if (const std::string problem =
-            output_problem(options.difference_file, false);
-          !problem.empty())
+      if (const std::string refusal =
+            output_refusal("--diff", options.difference_file, false);
+          !refusal.empty())
         {
-          std::cerr << "heartloop: error: --diff " << options.difference_file
-                    << ": " << problem << '\n';
+          std::cerr << "heartloop: error: " << refusal << '\n';
           return bad_input;
         }
     render::Image a, b;

@@ -192,13 +192,12 @@ namespace app
       options.layout.empty() ? options.field : options.layout;
     if (!options.output.empty())
       {
-        const fs::path    out(options.output);
-        const std::string problem = output_problem(out, false);
-        if (!problem.empty())
-          return refuse("--out " + out.string() + ": " + problem +
-                        (problem == "is a folder"
-                           ? " (name the movie file, NAME.mp4)"
-                           : ""));
+        const std::string refusal =
+          output_refusal("--out", options.output, false);
+        if (!refusal.empty())
+          return refuse(refusal + (fs::is_directory(options.output)
+                                     ? " (name the movie file, NAME.mp4)"
+                                     : ""));
       }
 
     // 1. The frames, numbered without gaps from the first.

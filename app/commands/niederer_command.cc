@@ -164,12 +164,11 @@ namespace app
     for (const auto &[option, target, folder] :
          {std::tuple<std::string, fs::path, bool>{"--out", out, true},
           {"--report", report, false}})
-      if (const std::string problem = output_problem(target, folder);
-          !problem.empty())
+      if (const std::string refusal = output_refusal(option, target, folder);
+          !refusal.empty())
         {
           if (is_root)
-            std::cerr << "heartloop: error: " << option << ' '
-                      << target.string() << ": " << problem << '\n';
+            std::cerr << "heartloop: error: " << refusal << '\n';
           return bad_input;
         }
 

@@ -178,9 +178,9 @@ namespace app
         frames = parse_frames(options.frames, run->n_states());
         out    = options.output.empty() ? run->folder() / "rendered"
                                         : fs::path(options.output);
-        if (const std::string problem = output_problem(out, true);
-            !problem.empty())
-          throw std::runtime_error("--out " + out.string() + ": " + problem);
+        if (const std::string refusal = output_refusal("--out", out, true);
+            !refusal.empty())
+          throw std::runtime_error(refusal);
       }
     catch (const std::exception &error)
       {
@@ -241,11 +241,10 @@ namespace app
       }
     const std::string output =
       options.output.empty() ? "frame.png" : options.output;
-    if (const std::string problem = output_problem(output, false);
-        !problem.empty())
+    if (const std::string refusal = output_refusal("--out", output, false);
+        !refusal.empty())
       {
-        std::cerr << "heartloop: error: --out " << output << ": " << problem
-                  << '\n';
+        std::cerr << "heartloop: error: " << refusal << '\n';
         return bad_input;
       }
     solver::io::TriangleSurface surface;

@@ -156,11 +156,11 @@ namespace app
                     "rerun it");
     if (resume && !fs::is_directory(out, ignored))
       return refuse("no such folder");
-    if (const std::string problem = output_problem(out, true); !problem.empty())
+    if (const std::string refusal = output_refusal("--out", out, true);
+        !refusal.empty())
       {
         if (is_root)
-          std::cerr << "heartloop: error: --out " << out.string() << ": "
-                    << problem << '\n';
+          std::cerr << "heartloop: error: " << refusal << '\n';
         return bad_input;
       }
     if (!parameters.circulation.initial_state_file.empty())

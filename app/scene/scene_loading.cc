@@ -71,41 +71,41 @@ namespace app
     folder                    = given.empty()
                                   ? fs::path("out") / fs::path(scene_file).stem() / command
                                   : fs::path(given);
-    const std::string problem = output_problem(folder, true);
-    if (!problem.empty())
-      {
-        if (is_root())
-          std::cerr << "heartloop: error: --out " << folder.string() << ": "
-                    << problem << '\n';
-        return false;
-      }
-    return true;
+    const std::string refusal = output_refusal("--out", folder, true);
+    if (refusal.empty())
+      return true;
+    if (is_root())
+      std::cerr << "heartloop: error: " << refusal << '\n';
+    return false;
   }
 
   std::string
-  output_problem(const std::filesystem::path &target, const bool folder)
+  output_refusal(const std::string           &option,
+                 const std::filesystem::path &target,
+                 const bool                   folder)
   {
     namespace fs = std::filesystem;
     std::error_code ignored;
-    const bool      is_folder = fs::is_directory(target, ignored);
+    const auto      refuse = [&](const std::string &why) {
+      return option + " " + target.string() + ": " + why;
+    };
+    const bool is_folder = fs::is_directory(target, ignored);
     if (fs::exists(target, ignored) && folder != is_folder)
-      return folder ? "exists and is not a folder" : "is a folder";
+      return refuse(folder ? "exists and is not a folder" : "is a folder");
     // A file goes into a folder that exists; a folder is made with its
     // missing parents, in the nearest ancestor that exists.
-    if (!folder &&
-        !fs::is_directory(target.parent_path().empty() ? fs::path(".")
-                                                       : target.parent_path(),
-                          ignored))
-      return "no folder " + target.parent_path().string();
-    fs::path ancestor = folder && is_folder ? target : target.parent_path();
-    while (!ancestor.empty() && !fs::exists(ancestor, ignored))
-      ancestor = ancestor.parent_path();
-    if (ancestor.empty())
-      ancestor = ".";
+    const fs::path parent =
+      target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    if (!folder && !fs::is_directory(parent, ignored))
+      return refuse("no folder " + parent.string());
+    fs::path ancestor = folder && is_folder ? target : parent;
+    while (!fs::exists(ancestor, ignored))
+      ancestor =
+        ancestor.has_parent_path() ? ancestor.parent_path() : fs::path(".");
     if (!fs::is_directory(ancestor, ignored))
-      return ancestor.string() + " is not a folder";
+      return refuse(ancestor.string() + " is not a folder");
     if (::access(ancestor.c_str(), W_OK) != 0)
-      return "cannot write in " + ancestor.string();
+      return refuse("cannot write in " + ancestor.string());
     return "";
   }
 

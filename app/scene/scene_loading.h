@@ -31,15 +31,18 @@ namespace app
     dealii::parallel::distributed::Triangulation<3> &triangulation);
 
   /// Why heartloop could not write @p target (a folder if @p folder, else a
-  /// file), found before anything is computed: it exists as the other
-  /// kind, a file's folder does not exist, a folder's nearest existing
-  /// ancestor is not a folder, or that folder is not writable. "" if it can
+  /// file) given by command-line @p option, found before anything is
+  /// computed: it exists as the other kind, a file's folder does not exist,
+  /// a folder's nearest existing ancestor is not a folder, or that folder is
+  /// not writable. The refusal as "<option> <target>: <why>", "" if it can
   /// be written.
   std::string
-  output_problem(const std::filesystem::path &target, bool folder);
+  output_refusal(const std::string           &option,
+                 const std::filesystem::path &target,
+                 bool                         folder);
 
   /// @p given, or out/<scene name>/@p command; false (with one line printed)
-  /// if it cannot be written there (output_problem).
+  /// if it cannot be written there (output_refusal).
   bool
   choose_output_folder(const std::string     &given,
                        const std::string     &scene_file,

@@ -282,19 +282,16 @@ namespace solver::core
                                statement_line,
                                "",
                                "expected 'set <entry> = <value>'");
-            const std::string path =
-              join(subsection, trim(rest.substr(0, equal)));
-            const auto first = first_set_at.emplace(path, statement_line);
+            const std::string name = trim(rest.substr(0, equal));
+            const std::string path = join(subsection, name);
+            const auto first       = first_set_at.emplace(path, statement_line);
             if (!first.second)
               throw InputError(source,
                                statement_line,
                                path,
                                "set twice in this file (first on line " +
                                  std::to_string(first.first->second) + ")");
-            set_entry(subsection,
-                      trim(rest.substr(0, equal)),
-                      trim(rest.substr(equal + 1)),
-                      where);
+            set_entry(subsection, name, trim(rest.substr(equal + 1)), where);
           }
         else if (keyword == "include")
           {

@@ -125,11 +125,12 @@ namespace solver::geometry
             {
               // gmsh reads "nan" and "inf" as numbers; a mesh of them would
               // run on as NaN and report every volume as null.
-              if (!std::isfinite(scale * xyz[3 * i + d]))
+              const double x = scale * xyz[3 * i + d];
+              if (!std::isfinite(x))
                 throw core::InputError("geometry/mesh file",
                                        "node " + std::to_string(node_tags[i]) +
                                          " has a non-finite coordinate");
-              mesh.coordinates.push_back(scale * xyz[3 * i + d]);
+              mesh.coordinates.push_back(x);
             }
         }
       std::vector<std::size_t> element_tags, element_nodes;

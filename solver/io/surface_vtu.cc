@@ -96,9 +96,7 @@ namespace solver::io
     vtkUnstructuredGrid *grid = reader->GetOutput();
     if (reader->GetErrorCode() != 0 || grid == nullptr ||
         grid->GetPoints() == nullptr)
-      fail("not a readable VTU" + (vtk_messages.first().empty()
-                                     ? std::string()
-                                     : " (" + vtk_messages.first() + ")"));
+      fail(vtk_messages.explain("not a readable VTU"));
 
     QuadSurface surface;
     surface.points.resize(grid->GetNumberOfPoints());

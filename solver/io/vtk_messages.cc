@@ -4,7 +4,6 @@
 
 #include <vtkLogger.h>
 #include <vtkOutputWindow.h>
-#include <vtkSmartPointer.h>
 
 #include <regex>
 #include <sstream>
@@ -36,30 +35,30 @@ namespace solver::io
       std::string collected;
     };
 
-    /// The window VTK wrote to before, restored by the destructor.
-    vtkSmartPointer<vtkOutputWindow>  previous;
-    vtkSmartPointer<CollectingWindow> window;
   } // namespace
 
   VtkMessages::VtkMessages()
+      : previous_(vtkOutputWindow::GetInstance())
+      , window_(CollectingWindow::New())
   {
     vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-    previous = vtkOutputWindow::GetInstance();
-    window   = vtkSmartPointer<CollectingWindow>::New();
-    vtkOutputWindow::SetInstance(window);
+    previous_->Register(nullptr);
+    vtkOutputWindow::SetInstance(window_);
   }
 
   VtkMessages::~VtkMessages()
   {
-    vtkOutputWindow::SetInstance(previous);
-    window = nullptr;
+    vtkOutputWindow::SetInstance(previous_);
+    previous_->UnRegister(nullptr);
+    window_->Delete();
   }
 
   std::string
   VtkMessages::first() const
   {
     // "ERROR: In <file>, line <n>\n<class> (0x...): <message>\n\n".
-    std::istringstream lines(window->collected);
+    std::istringstream lines(
+      static_cast<CollectingWindow *>(window_)->collected);
     for (std::string line; std::getline(lines, line);)
       {
         if (line.empty() || line.rfind("ERROR: In ", 0) == 0 ||
@@ -70,5 +69,12 @@ namespace solver::io
         return line.size() > 200 ? line.substr(0, 200) + "..." : line;
       }
     return "";
+  }
+
+  std::string
+  VtkMessages::explain(const std::string &what) const
+  {
+    const std::string message = first();
+    return message.empty() ? what : what + " (" + message + ")";
   }
 } // namespace solver::io

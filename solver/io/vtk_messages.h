@@ -6,12 +6,15 @@
 
 #include <string>
 
+class vtkOutputWindow;
+
 namespace solver::io
 {
   class VtkMessages
   {
   public:
-    /// Collects VTK's errors and warnings from here on.
+    /// Collects VTK's errors and warnings from here on (until destroyed,
+    /// when VTK's previous output window is back).
     VtkMessages();
     ~VtkMessages();
     VtkMessages(const VtkMessages &) = delete;
@@ -22,5 +25,13 @@ namespace solver::io
     /// source location and object address; "" if VTK said nothing.
     std::string
     first() const;
+
+    /// @p what, followed by VTK's first message in parentheses if any.
+    std::string
+    explain(const std::string &what) const;
+
+  private:
+    vtkOutputWindow *previous_;
+    vtkOutputWindow *window_;
   };
 } // namespace solver::io

@@ -85,10 +85,8 @@ namespace solver::io
     // does not know), so its messages explain a failure, not define one.
     if (reader->GetErrorCode() != 0 || grid == nullptr ||
         (grid->GetNumberOfCells() == 0 && !vtk_messages.first().empty()))
-      throw std::runtime_error(file.string() + ": not a readable VTU file" +
-                               (vtk_messages.first().empty()
-                                  ? std::string()
-                                  : " (" + vtk_messages.first() + ")"));
+      throw std::runtime_error(
+        vtk_messages.explain(file.string() + ": not a readable VTU file"));
     if (grid->GetNumberOfCells() == 0)
       throw std::runtime_error(file.string() + ": no cells to draw");
 
