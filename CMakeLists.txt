@@ -14,11 +14,30 @@ endif()
 option(HEARTLOOP_BUILD_TESTS "Build the tests" ON)
 option(HEARTLOOP_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(HEARTLOOP_WERROR "Treat warnings as errors" OFF)
+# The safety net (scripts/sanitize.sh, scripts/fuzz.sh; docs/verification.md):
+# every target below built with AddressSanitizer and UndefinedBehaviorSanitizer,
+# UB fatal; HEARTLOOP_FUZZ adds libFuzzer's coverage and the tests/fuzz targets.
+# clang only, in a build folder of its own (build-sanitize).
+option(HEARTLOOP_SANITIZE "Build with ASan + UBSan (clang)" OFF)
+option(HEARTLOOP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, implies sanitizers)" OFF)
+if(HEARTLOOP_SANITIZE OR HEARTLOOP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HEARTLOOP_SANITIZE/HEARTLOOP_FUZZ need clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Line tables only: symbolized reports at a fraction of -g's compile time.
+  # deal.II's flags are gcc's: clang is told not to list the ones it lacks.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -gline-tables-only -Wno-unknown-warning-option)
+  add_link_options(-fsanitize=address,undefined)
+  if(HEARTLOOP_FUZZ)
+    # Coverage for libFuzzer in every library; only tests/fuzz links its main.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib) # heartloop replay
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -49,11 +68,11 @@ endfunction()
 
 
 # ---- solver -----------------------------------------------------------------
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLParser)
 add_library(heartloop_io STATIC solver/io/atomic_file.cc solver/io/binary_archive.cc solver/io/surface_vtu.cc solver/io/text_file.cc
-                               solver/io/vtk_messages.cc solver/io/vtu_surface_reader.cc)
+                               solver/io/vtk_array_types.cc solver/io/vtk_messages.cc solver/io/vtu_surface_reader.cc)
 heartloop_setup_plain_target(heartloop_io)
-target_link_libraries(heartloop_io PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_link_libraries(heartloop_io PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser)
 
 # TTP06 ionic model (no deal.II). The many-cell kernel alone is built for the
 # host's SIMD width; -fno-math-errno lets it call libmvec's vector exp/log.
@@ -190,6 +209,7 @@ add_library(heartloop_coupling STATIC
   solver/coupling/model_parameters.cc
   solver/coupling/point_transfer.cc
   solver/coupling/reference_configuration.cc
+  solver/coupling/reference_configuration_parameters.cc
   solver/coupling/volume_constrained_mechanics.cc)
 heartloop_setup_dealii_target(heartloop_coupling)
 target_link_libraries(heartloop_coupling heartloop_mechanics heartloop_ep heartloop_activation

@@ -33,6 +33,7 @@ target_link_libraries(heartloop_app_outputs heartloop_app_scene heartloop_wall_a
 
 # run/: the coupled 3D-0D run with its checkpoints.
 add_library(heartloop_app_run STATIC
+  run/checkpoint_record.cc
   run/coupled_checkpoint.cc
   run/coupled_run.cc
   run/trace_sink.cc
@@ -46,13 +47,17 @@ heartloop_setup_dealii_target(heartloop_app_run)
 target_link_libraries(heartloop_app_run heartloop_app_outputs heartloop_coupling)
 
 # replay/: the interactive replay (server, scripted mode, ImGui session).
+# The HTTP server alone, free of deal.II (a fuzz target reads its requests).
+add_library(heartloop_app_http STATIC replay/http_server.cc)
+heartloop_setup_plain_target(heartloop_app_http)
 add_library(heartloop_app_replay STATIC
+  replay/replay_events.cc
   replay/replay_script.cc
   replay/replay_server.cc
   replay/replay_session.cc)
 heartloop_setup_dealii_target(heartloop_app_replay)
 target_include_directories(heartloop_app_replay PRIVATE /usr/include/imgui)
-target_link_libraries(heartloop_app_replay heartloop_app_outputs PkgConfig::HTTPLIB)
+target_link_libraries(heartloop_app_replay heartloop_app_outputs heartloop_app_http)
 
 # commands/: one file per command, option parsing.
 add_library(heartloop_app_commands STATIC

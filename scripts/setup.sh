@@ -17,9 +17,9 @@ packages=(
   libeigen3-dev libgmsh-dev gmsh      # geometry (3D modules)
   libcli11-dev nlohmann-json3-dev
   ffmpeg                              # heartloop movie (MP4 of the frames)
-  libcpp-httplib-dev                  # heartloop replay (the local web server)
   chromium python3                     # the replay's browser and server tests
   libgtest-dev libbenchmark-dev clang-format
+  clang libclang-rt-14-dev llvm       # ASan/UBSan/libFuzzer, llvm-symbolizer: scripts/sanitize.sh, fuzz.sh
 )
 
 missing=()

@@ -71,6 +71,13 @@ heartloop_unit_test(render_tests
           render/surface_renderer_test.cc
   LIBRARIES heartloop_render)
 
+# Under sanitizers (scripts/sanitize.sh), render_tests' part without OSMesa.
+if(HEARTLOOP_SANITIZE OR HEARTLOOP_FUZZ)
+  heartloop_unit_test(render_core_tests
+    SOURCES render/axis_ticks_test.cc render/image_comparison_test.cc render/colormap_test.cc
+    LIBRARIES heartloop_render_core)
+endif()
+
 heartloop_unit_test(fibers_tests DEALII ON
   SOURCES fibers/fibers_test_main.cc
           fibers/frame_rotation_test.cc
@@ -138,6 +145,15 @@ add_test(NAME electromechanics.two_ranks
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(electromechanics.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The coupled model's integration test on 4 ranks too (oversubscribed here:
+# correctness, not speed): blood conserved, constraints met, the replicated
+# 0D state the same on every rank.
+add_test(NAME electromechanics.four_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 4 --oversubscribe $<TARGET_FILE:electromechanics_tests>
+                 --gtest_filter=Electromechanics.ShortCoupledRunMeetsConstraintsAndConservesBlood
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(electromechanics.four_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # The sawtooth test: 40 coupled steps of the demo, on two ranks only.
 add_executable(sawtooth_tests coupling/sawtooth_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/support/mpi_test_main.cc)
@@ -174,10 +190,38 @@ heartloop_unit_test(outputs_tests DEALII ON
 heartloop_unit_test(replay_tests DEALII ON
   SOURCES replay/replay_script_test.cc
   LIBRARIES heartloop_app_replay)
+heartloop_unit_test(http_tests
+  SOURCES replay/http_request_reader_test.cc
+  LIBRARIES heartloop_app_http)
+
+# ctest counts the ranks of a directory's MPI tests (label mpi; four for
+# *four_ranks and *np4, one for *np1): with -j 2, a two-rank test then runs
+# alone instead of beside another, where four ranks would spin in OpenMPI's
+# busy waits on two cores (side by side, electromechanics.two_ranks and
+# coupling.sawtooth_two_ranks took 610 and 520 s, against 336 and 302 s).
+function(heartloop_count_mpi_ranks)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test ${tests})
+    get_test_property(${test} LABELS labels)
+    if(labels MATCHES "mpi")
+      set(ranks 2)
+      if(test MATCHES "four_ranks|np4$")
+        set(ranks 4)
+      elseif(test MATCHES "np1$")
+        set(ranks 1)
+      endif()
+      set_tests_properties(${test} PROPERTIES PROCESSORS ${ranks})
+    endif()
+  endforeach()
+endfunction()
+heartloop_count_mpi_ranks()
 
 add_subdirectory(cli)
 add_subdirectory(visual)
 add_subdirectory(browser)
+if(HEARTLOOP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # Formatting is checked, never done by hand: `cmake --build build --target indent`.
 if(CLANG_FORMAT)

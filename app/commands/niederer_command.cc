@@ -161,16 +161,21 @@ namespace app
                            : fs::path(options.output_directory);
     const fs::path report =
       options.report.empty() ? out / "niederer.md" : fs::path(options.report);
-    for (const auto &[option, target, folder] :
-         {std::tuple<std::string, fs::path, bool>{"--out", out, true},
-          {"--report", report, false}})
-      if (const std::string refusal = output_refusal(option, target, folder);
-          !refusal.empty())
-        {
-          if (is_root)
-            std::cerr << "heartloop: error: " << refusal << '\n';
-          return bad_input;
-        }
+    // The report's folder is made with the report (it is <out> by default),
+    // so it must only be makeable, as --out is.
+    const fs::path report_folder =
+      report.has_parent_path() ? report.parent_path() : fs::path(".");
+    std::string refusal = output_refusal("--out", out, true);
+    if (refusal.empty() && fs::is_directory(report))
+      refusal = "--report " + report.string() + ": is a folder";
+    if (refusal.empty())
+      refusal = output_refusal("--report", report_folder, true);
+    if (!refusal.empty())
+      {
+        if (is_root)
+          std::cerr << "heartloop: error: " << refusal << '\n';
+        return bad_input;
+      }
 
     try
       {

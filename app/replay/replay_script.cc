@@ -3,30 +3,19 @@
 
 #include "app/exit_codes.h"
 #include "app/outputs/size_option.h"
-#include "app/replay/replay_page.h"
 #include "app/replay/replay_session.h"
 #include "render/backends/png_file.h"
 #include "solver/core/input_error.h"
+#include "solver/core/json_errors.h"
 #include "solver/io/atomic_file.h"
 
-#include <httplib.h>
 #include <nlohmann/json.hpp>
-#include <signal.h>
 
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <fstream>
-#include <functional>
-#include <future>
 #include <iostream>
-#include <memory>
-#include <mutex>
-#include <optional>
 #include <sstream>
-#include <thread>
 
 
 namespace app
@@ -54,6 +43,13 @@ namespace app
           1 + static_cast<unsigned>(
                 std::count(text.begin(), text.begin() + end, '\n'));
         throw InputError(file.string(), line, "--script", "not valid JSON");
+      }
+    catch (const nlohmann::json::out_of_range &error)
+      {
+        throw InputError(file.string(),
+                         solver::core::json_error_line(text, error),
+                         "--script",
+                         "a number out of the range of a double");
       }
     if (!script.is_object() || !script.contains("frames") ||
         !script["frames"].is_array() || script["frames"].empty())

@@ -1,5 +1,5 @@
-// heartloop replay RUN_DIR: the local web server (cpp-httplib) serving the
-// replay page and the frames the ReplaySession draws.
+// heartloop replay RUN_DIR: the local web server (app/replay/http_server.*)
+// serving the replay page and the frames the ReplaySession draws.
 #pragma once
 
 #include "app/outputs/run_folder.h"
@@ -9,8 +9,8 @@
 
 namespace app
 {
-  /// Serves @p run on options.host:options.port until SIGINT/SIGTERM; every
-  /// frame is drawn on one render thread. @return exit code.
+  /// Serves @p run on options.host:options.port until SIGINT/SIGTERM, on one
+  /// thread that also draws every frame. @return exit code.
   int
   serve(const ReplayOptions          &options,
         const RunFolder              &run,

@@ -4,39 +4,16 @@
 // SCENE --resume RUN_DIR` continues from it.
 #pragma once
 
-#include "app/outputs/wall_outputs.h"
-#include "solver/circulation/circulation_simulation.h"
+#include "app/run/checkpoint_record.h"
 #include "solver/coupling/electromechanics.h"
 
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/point.h>
-
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <string>
-#include <utility>
-#include <vector>
 
 namespace app
 {
-  /// What a coupled run has recorded when it writes a checkpoint, besides
-  /// the model's state.
-  struct CoupledRunRecord
-  {
-    unsigned step          = 0; ///< SIS steps done
-    unsigned frame         = 0; ///< number of the next output frame
-    double   wall_s        = 0; ///< wall time of the run so far [s]
-    double   output_wall_s = 0; ///< of it, samples, outputs, checkpoints [s]
-    solver::circulation::CirculationTrace trace;
-    WallTrace                             wall;
-    /// (time, VTU) of the outputs so far, for electromechanics.pvd.
-    std::vector<std::pair<double, std::string>> series;
-    nlohmann::ordered_json                      steps, report;
-    /// Level-0 vertices of the mechanics mesh: the stress-free Omega_0.
-    std::vector<dealii::Point<3>> coarse_vertices;
-  };
-
   /**
    * Writes and reads the checkpoints of one run folder. A checkpoint is
    * written into step_NNNNNN.partial/ and renamed when every rank's file is

@@ -129,6 +129,21 @@ namespace app
   int
   CoupledRun::set_up()
   {
+    // 0. Resuming: the records of the latest checkpoint, checked against
+    // the scene before anything is built (a refusal takes no set-up time).
+    if (resume_)
+      try
+        {
+          checkpoint_ = checkpoints_.latest();
+          record_     = checkpoints_.read_record(*checkpoint_, resolved_scene_);
+          say("resuming from " + checkpoint_->string() +
+              " at t = " + std::to_string(record_->trace.time.back()) + " s");
+        }
+      catch (const solver::core::InputError &error)
+        {
+          return bad_input(error);
+        }
+
     // 1. Meshes, the force model's weights: bad input before output.
     try
       {
@@ -144,27 +159,15 @@ namespace app
       coupled_->set_cell_state(prepaced_cell(parameters_, comm_));
     const auto &mechanics_mesh = coupled_->mechanics_mesh();
 
-    // 1b. Resuming: the records of the latest checkpoint, checked against
-    // the scene before anything is computed.
-    if (resume_)
-      try
-        {
-          checkpoint_ = checkpoints_.latest();
-          record_     = checkpoints_.read_record(*checkpoint_, resolved_scene_);
-          if (record_->coarse_vertices.size() != mechanics_mesh.n_vertices())
-            throw solver::core::InputError(
-              "--resume",
-              checkpoint_->string() + " holds " +
-                std::to_string(record_->coarse_vertices.size()) +
-                " mesh vertices, the scene's mesh has " +
-                std::to_string(mechanics_mesh.n_vertices()));
-          say("resuming from " + checkpoint_->string() +
-              " at t = " + std::to_string(record_->trace.time.back()) + " s");
-        }
-      catch (const solver::core::InputError &error)
-        {
-          return bad_input(error);
-        }
+    // 1b. Resuming: the mesh of the checkpoint is the scene's.
+    if (resume_ &&
+        record_->coarse_vertices.size() != mechanics_mesh.n_vertices())
+      return bad_input(solver::core::InputError(
+        "--resume",
+        checkpoint_->string() + " holds " +
+          std::to_string(record_->coarse_vertices.size()) +
+          " mesh vertices, the scene's mesh has " +
+          std::to_string(mechanics_mesh.n_vertices())));
 
     // 2. The stress-free reference configuration (paper Sec. 2.3); the EP
     // mesh, nested in it, is refined from Omega_0. A resumed run takes it

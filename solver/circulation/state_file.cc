@@ -2,6 +2,7 @@
 #include "solver/circulation/state_file.h"
 
 #include "solver/core/input_error.h"
+#include "solver/core/json_errors.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/text_file.h"
 
@@ -39,9 +40,16 @@ namespace solver::circulation
     catch (const nlohmann::json::parse_error &error)
       {
         throw core::InputError(source,
-                               line_of(error.byte == 0 ? 0 : error.byte - 1),
+                               core::json_error_line(text, error),
                                "",
                                "malformed JSON");
+      }
+    catch (const nlohmann::json::out_of_range &error)
+      {
+        throw core::InputError(source,
+                               core::json_error_line(text, error),
+                               "",
+                               "a number out of the range of a double");
       }
     if (!json.is_object())
       throw core::InputError(source, 1, "", "expected a JSON object");

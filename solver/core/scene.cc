@@ -3,6 +3,7 @@
 #include "solver/core/scene.h"
 
 #include "solver/core/input_error.h"
+#include "solver/core/json_errors.h"
 #include "solver/core/printable.h"
 #include "solver/io/text_file.h"
 
@@ -379,22 +380,14 @@ namespace solver::core
     catch (const nlohmann::json::parse_error &error)
       {
         throw InputError(source,
-                         line_of(error.byte == 0 ? 0 : error.byte - 1),
+                         json_error_line(text, error),
                          "",
                          "malformed JSON");
       }
     catch (const nlohmann::json::out_of_range &error)
       {
-        // "number overflow parsing '1e999'": no offset, so the number is
-        // looked up in the text for its line.
-        const std::string what  = error.what();
-        const auto        open  = what.find('\'');
-        const auto        close = what.rfind('\'');
-        const auto        at    = open == std::string::npos || close <= open
-                                    ? std::string::npos
-                                    : text.find(what.substr(open + 1, close - open - 1));
         throw InputError(source,
-                         at == std::string::npos ? 0 : line_of(at),
+                         json_error_line(text, error),
                          "",
                          "a number out of the range of a double");
       }

@@ -1,4 +1,5 @@
-// gmsh on rank 0, broadcast, deal.II triangulation, boundary ids.
+// gmsh on rank 0 (in a child process), broadcast, deal.II triangulation,
+// boundary ids.
 #include "solver/geometry/biventricle_mesh.h"
 
 #include "solver/core/input_error.h"
@@ -14,9 +15,16 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -241,6 +249,89 @@ namespace solver::geometry
       return mesh;
     }
 
+    /**
+     * build_on_root() in a child process, its mesh sent back through a pipe.
+     * libgmsh 4.8's reader crashes (segmentation faults, a bad free, an
+     * unbounded allocation) on some malformed .msh files
+     * (tests/fuzz/fuzz_gmsh_mesh.cc finds them in a minute); a crash of the
+     * child is a refusal of the file, not the end of heartloop. The child
+     * touches no MPI and leaves with _exit, so nothing of the parent's
+     * (buffered output, MPI, files) is flushed or closed twice. A file on
+     * which gmsh hangs hangs the run, as it did in process.
+     */
+    RawMesh
+    build_in_child(const BiventricleParameters &p)
+    {
+      const auto refusal = [&](const std::string &why) {
+        RawMesh failed;
+        failed.error = p.source == BiventricleParameters::Source::file
+                         ? "geometry/mesh file|'" + p.mesh_file + "': " + why
+                         : "geometry/mesh size|gmsh: " + why;
+        return failed;
+      };
+      int channel[2];
+      if (pipe(channel) != 0)
+        return build_on_root(p); // no pipe: read in this process
+      std::fflush(nullptr);
+      const pid_t child = fork();
+      if (child < 0)
+        {
+          close(channel[0]);
+          close(channel[1]);
+          return build_on_root(p);
+        }
+      if (child == 0)
+        {
+          // A crash is the default death the parent reports, not a handler
+          // of the parent's (MPI's backtrace, a fuzzer's report).
+          for (const int crash : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL})
+            std::signal(crash, SIG_DFL);
+          close(channel[0]);
+          RawMesh mesh;
+          try
+            {
+              mesh = build_on_root(p);
+            }
+          catch (const std::exception &error)
+            {
+              mesh = refusal(std::string("gmsh failed (") + error.what() + ")");
+            }
+          const std::vector<char> bytes = dealii::Utilities::pack(mesh, false);
+          for (std::size_t sent = 0; sent < bytes.size();)
+            {
+              const ssize_t n =
+                write(channel[1], bytes.data() + sent, bytes.size() - sent);
+              if (n < 0 && errno != EINTR)
+                _exit(1);
+              sent += n > 0 ? n : 0;
+            }
+          _exit(0);
+        }
+      close(channel[1]);
+      std::vector<char> bytes;
+      char              chunk[1 << 16];
+      for (;;)
+        {
+          const ssize_t n = read(channel[0], chunk, sizeof chunk);
+          if (n > 0)
+            bytes.insert(bytes.end(), chunk, chunk + n);
+          else if (n == 0 || errno != EINTR)
+            break;
+        }
+      close(channel[0]);
+      int status = 0;
+      while (waitpid(child, &status, 0) < 0 && errno == EINTR)
+        {
+        }
+      if (WIFSIGNALED(status))
+        return refusal("gmsh crashed reading it (" +
+                       std::string(strsignal(WTERMSIG(status))) +
+                       "): a malformed file");
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty())
+        return refusal("gmsh failed reading it");
+      return dealii::Utilities::unpack<RawMesh>(bytes, false);
+    }
+
     double
     level(const Ellipsoid &e, const Point<3> &x_mm)
     {
@@ -323,7 +414,7 @@ namespace solver::geometry
     const MPI_Comm comm = triangulation.get_communicator();
     RawMesh        mesh;
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      mesh = build_on_root(parameters_);
+      mesh = build_in_child(parameters_);
     mesh = dealii::Utilities::MPI::broadcast(comm, mesh, 0);
     if (!mesh.error.empty())
       {

@@ -48,6 +48,9 @@ namespace solver::io
         std::memcmp(header, magic, sizeof magic) != 0)
       throw ArchiveError(path.string() +
                          ": not a heartloop checkpoint file (version 01)");
+    stream_.seekg(0, std::ios::end);
+    file_size_ = static_cast<std::uint64_t>(stream_.tellg());
+    stream_.seekg(sizeof magic);
   }
 
   std::uint64_t
@@ -67,6 +70,13 @@ namespace solver::io
     if (found != name)
       throw ArchiveError(path_.string() + ": record '" + found + "' where '" +
                          name + "' was expected (written by another layout)");
+    // A damaged size would otherwise be allocated before the read fails.
+    const auto left = file_size_ - static_cast<std::uint64_t>(stream_.tellg());
+    if (size > left)
+      throw ArchiveError(path_.string() + ": record '" + name +
+                         "' is truncated (it declares " + std::to_string(size) +
+                         " bytes, " + std::to_string(left) +
+                         " are left in the file)");
     return size;
   }
 

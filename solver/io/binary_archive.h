@@ -127,5 +127,8 @@ namespace solver::io
 
     std::filesystem::path path_;
     std::ifstream         stream_;
+    /// Bytes in the file: a record's declared size is checked against what
+    /// is left before anything is allocated for it.
+    std::uint64_t file_size_ = 0;
   };
 } // namespace solver::io

@@ -2,6 +2,7 @@
 // renamed over the target, so a reader never sees half a file.
 #include "solver/io/surface_vtu.h"
 
+#include "solver/io/vtk_array_types.h"
 #include "solver/io/vtk_messages.h"
 
 #include <vtkCellArray.h>
@@ -18,6 +19,8 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace solver::io
@@ -89,7 +92,8 @@ namespace solver::io
     };
     if (!std::filesystem::is_regular_file(file))
       fail("no such file");
-    const VtkMessages                    vtk_messages;
+    const VtkMessages vtk_messages;
+    check_vtk_array_types(file);
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(file.c_str());
     reader->Update();
@@ -135,7 +139,14 @@ namespace solver::io
                " cells");
         auto &values = surface.cell_data[array->GetName()];
         for (vtkIdType c = 0; c < array->GetNumberOfTuples(); ++c)
-          values.push_back(static_cast<int>(array->GetComponent(c, 0)));
+          {
+            // A value beyond an int would be undefined to convert.
+            const double value = array->GetComponent(c, 0);
+            if (!(std::abs(value) <= std::numeric_limits<int>::max()))
+              fail(std::string("cell array '") + array->GetName() +
+                   "' has a value that is not an integer id");
+            values.push_back(static_cast<int>(value));
+          }
       }
     vtkPointData *point_data = grid->GetPointData();
     for (int a = 0; a < point_data->GetNumberOfArrays(); ++a)
@@ -159,7 +170,13 @@ namespace solver::io
             values.push_back(array->GetComponent(i, k));
       }
     if (vtkDataArray *time = grid->GetFieldData()->GetArray("TimeValue"))
-      surface.time = time->GetComponent(0, 0);
+      {
+        // An empty array has no component 0 to read (a segmentation fault,
+        // found by tests/fuzz/fuzz_vtu_surface.cc).
+        if (time->GetNumberOfTuples() < 1 || time->GetNumberOfComponents() < 1)
+          fail("field 'TimeValue' has no value");
+        surface.time = time->GetComponent(0, 0);
+      }
     return surface;
   }
 } // namespace solver::io

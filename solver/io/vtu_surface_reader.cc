@@ -4,6 +4,7 @@
 // return every face of every cell).
 #include "solver/io/vtu_surface_reader.h"
 
+#include "solver/io/vtk_array_types.h"
 #include "solver/io/vtk_messages.h"
 
 #include <vtkCellType.h>
@@ -78,6 +79,7 @@ namespace solver::io
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     if (reader->CanReadFile(file.c_str()) == 0)
       throw std::runtime_error(file.string() + ": not a readable VTU file");
+    check_vtk_array_types(file);
     reader->SetFileName(file.c_str());
     reader->Update();
     vtkUnstructuredGrid *grid = reader->GetOutput();

@@ -61,6 +61,26 @@ TEST(StateFile, MalformedJsonGivesItsLine)
     }
 }
 
+// Found by tests/fuzz/fuzz_state_file.cc: nlohmann's out_of_range for a
+// number beyond a double escaped as an unlocated library error.
+TEST(StateFile, NumberBeyondADoubleIsLocated)
+{
+  const auto path =
+    write_temporary("state_overflow.json",
+                    "{\n  \"V_LA\": 65,\n  \"V_LV\": 1E999\n}\n");
+  try
+    {
+      solver::circulation::read_state_file(path);
+      FAIL();
+    }
+  catch (const solver::core::InputError &e)
+    {
+      EXPECT_EQ(e.line(), 3u);
+      EXPECT_NE(std::string(e.what()).find("out of the range of a double"),
+                std::string::npos);
+    }
+}
+
 TEST(StateFile, NegativeVolumeAndUnknownKeyAreRefused)
 {
   std::string body = "{";

@@ -5,9 +5,9 @@ set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 function(heartloop_cli_test name)
-  cmake_parse_arguments(ARG "ONE_LINE" "EXIT;STDOUT;NOT_STDOUT;STDERR;ABSENT;PRESENT;PRESENT_MATCHES" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_LINE" "EXIT;STDOUT;NOT_STDOUT;STDERR;ABSENT;PRESENT;PRESENT_MATCHES;FRESH" "ARGS" ${ARGN})
   set(defines -DEXIT=${ARG_EXIT})
-  foreach(key STDOUT NOT_STDOUT STDERR ABSENT PRESENT PRESENT_MATCHES)
+  foreach(key STDOUT NOT_STDOUT STDERR ABSENT PRESENT PRESENT_MATCHES FRESH)
     if(DEFINED ARG_${key})
       list(APPEND defines "-D${key}=${ARG_${key}}")
     endif()
@@ -140,6 +140,12 @@ heartloop_cli_test(mesh_non_finite_node EXIT 2 ONE_LINE
 heartloop_cli_test(mesh_garbled_file EXIT 2 ONE_LINE
   ARGS mesh ${DATA}/mesh_file.prm --out ${WORK}/mesh_garbled --set "geometry/mesh file=${DATA}/garbled.msh"
   STDERR "entry 'geometry/mesh file': '.*garbled.msh': gmsh cannot read it" ABSENT ${WORK}/mesh_garbled)
+# A file on which libgmsh 4.8's reader crashes (found by tests/fuzz's
+# gmsh_mesh): read in a child process, the crash is a refusal.
+heartloop_cli_test(mesh_crashing_gmsh EXIT 2 ONE_LINE
+  ARGS mesh ${DATA}/mesh_file.prm --out ${WORK}/mesh_crashing --set "geometry/mesh file=${DATA}/crashes_gmsh.msh"
+  STDERR "entry 'geometry/mesh file': '.*crashes_gmsh.msh': gmsh crashed reading it \\(Segmentation fault\\): a malformed file"
+  ABSENT ${WORK}/mesh_crashing)
 heartloop_cli_test(mesh_too_coarse EXIT 2 ONE_LINE
   ARGS mesh scenes/biventricle.prm --out ${WORK}/mesh_coarse --set "geometry/mesh size=12"
   STDERR "entry 'geometry/mesh size': must be at most the LV wall thickness" ABSENT ${WORK}/mesh_coarse)
@@ -193,7 +199,15 @@ heartloop_cli_test(tune_cv_two_sizes EXIT 0
 
 heartloop_cli_test(niederer_coarsest EXIT 0
   ARGS niederer scenes/niederer_slab.prm --dx 0.5 --dt 0.05 --out ${WORK}/niederer
+  FRESH ${WORK}/niederer
   STDOUT "niederer.md\n$" PRESENT ${WORK}/niederer/niederer_diagonal.png)
+heartloop_cli_test(niederer_report_in_a_new_folder EXIT 0
+  ARGS niederer scenes/niederer_slab.prm --dx 0.5 --dt 0.05 --out ${WORK}/niederer_report
+  --report ${WORK}/niederer_report_folder/new/report.md FRESH ${WORK}/niederer_report_folder
+  STDOUT "new/report.md\n$" PRESENT ${WORK}/niederer_report_folder/new/report_diagonal.png)
+heartloop_cli_test(niederer_report_is_a_folder EXIT 2 ONE_LINE
+  ARGS niederer scenes/niederer_slab.prm --dx 0.5 --dt 0.05 --report ${WORK}
+  STDERR "--report .*: is a folder")
 heartloop_cli_test(niederer_bad_dx EXIT 2 ONE_LINE
   ARGS niederer scenes/niederer_slab.prm --dx 0.4 --out ${WORK}/niederer_bad
   STDERR "entry 'niederer/dx': 0.4 mm must divide" ABSENT ${WORK}/niederer_bad)
@@ -389,18 +403,22 @@ set_tests_properties(cli.newton_log_two_ranks PROPERTIES LABELS "cli;mpi" TIMEOU
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;HEARTLOOP_NEWTON_LOG=1")
 
 # Checkpoints and --resume: a run resumed after a crash repeats the
-# uninterrupted one byte for byte (1 and 2 ranks); SIGTERM stops a run with
-# a checkpoint and exit 3, and it resumes to the end.
-foreach(ranks 1 2)
+# uninterrupted one byte for byte (1, 2 and 4 ranks; 4 oversubscribed, for
+# correctness), and on 2 and 4 ranks the run is the 1-rank run; SIGTERM
+# stops a run with a checkpoint and exit 3, and it resumes to the end.
+foreach(ranks 1 2 4)
   add_test(NAME cli.checkpoint_resume_np${ranks}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume.sh
                    $<TARGET_FILE:heartloop> ${WORK}/checkpoint_np${ranks} ${ranks}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.checkpoint_resume_np${ranks} PROPERTIES LABELS "cli;mpi" TIMEOUT 900)
 endforeach()
+set_tests_properties(cli.checkpoint_resume_np1 PROPERTIES FIXTURES_SETUP one_rank_checkpoints)
+set_tests_properties(cli.checkpoint_resume_np2 cli.checkpoint_resume_np4
+                     PROPERTIES FIXTURES_REQUIRED one_rank_checkpoints)
 # Bad --resume: no checkpoint, another scene, a 0D scene.
 heartloop_cli_test(resume_without_checkpoint EXIT 2 ONE_LINE
-  ARGS run scenes/demo.prm --resume ${DATA} --set "ep run/prepacing beats=0"
+  ARGS run scenes/demo.prm --resume ${DATA}
   STDERR "--resume.*no checkpoint in")
 heartloop_cli_test(resume_zero_d EXIT 2 ONE_LINE
   ARGS run scenes/circulation_0d.prm --resume ${DATA}
@@ -475,6 +493,11 @@ set_tests_properties(cli.render_run_other_settings
 add_test(NAME cli.replay_server
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/replay_server.py
                  $<TARGET_FILE:heartloop> ${WORK}/demo)
+# Slow clients: header, request and idle timeouts, the connection bound and
+# SIGTERM whatever the clients do (about 20 s, local).
+add_test(NAME cli.replay_slow_clients
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/replay_slow_clients.py
+                 $<TARGET_FILE:heartloop> ${WORK}/demo)
 heartloop_cli_test(replay_not_a_run EXIT 2 ONE_LINE
   ARGS replay ${DATA} STDERR "scene.resolved.prm: entry 'RUN_DIR': missing: not the folder of a heartloop run")
 heartloop_cli_test(replay_bad_size EXIT 2 ONE_LINE
@@ -488,6 +511,22 @@ heartloop_cli_test(replay_script_unknown_event EXIT 2 ONE_LINE
 heartloop_cli_test(replay_script_syntax_error EXIT 2 ONE_LINE
   ARGS replay ${WORK}/demo --script ${DATA}/replay_syntax.json --out ${WORK}/replay_syntax
   STDERR "replay_syntax.json:3: entry '--script': not valid JSON" ABSENT ${WORK}/replay_syntax)
-set_tests_properties(cli.replay_server cli.replay_bad_size cli.replay_script_without_out
+# A damaged saved state (not the first, which is read before anything else)
+# is said in the frame and in the state, and the replay goes on.
+add_test(NAME cli.replay_damaged_state_folder
+         COMMAND Python3::Interpreter -c
+                 "import shutil, sys; src, dst = sys.argv[1:3]; shutil.rmtree(dst, True); shutil.copytree(src, dst); f = dst + '/vtu/mechanics_surface_0001.vtu'; data = open(f, 'rb').read(); open(f, 'wb').write(data[:300])"
+                 ${WORK}/demo ${WORK}/replay_damaged_run)
+set_tests_properties(cli.replay_damaged_state_folder PROPERTIES LABELS cli
+                     FIXTURES_REQUIRED demo_frames FIXTURES_SETUP damaged_state)
+heartloop_cli_test(replay_damaged_state EXIT 0
+  ARGS replay ${WORK}/replay_damaged_run --script ${DATA}/replay_last_state.json
+  --out ${WORK}/replay_damaged FRESH ${WORK}/replay_damaged
+  PRESENT ${WORK}/replay_damaged/state.json
+  PRESENT_MATCHES "\"error\": \"cannot draw this view: [^\"]*mechanics_surface_0001.vtu: not a readable VTU")
+set_tests_properties(cli.replay_damaged_state PROPERTIES FIXTURES_REQUIRED damaged_state)
+set_tests_properties(cli.replay_server cli.replay_slow_clients cli.replay_bad_size cli.replay_script_without_out
                      cli.replay_script_unknown_event cli.replay_script_syntax_error
                      PROPERTIES FIXTURES_REQUIRED demo_frames)
+
+heartloop_count_mpi_ranks()

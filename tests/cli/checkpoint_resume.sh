@@ -6,7 +6,8 @@
 #     wall_traces.csv, final_state.json and the saved states (surface VTUs)
 #     byte for byte as the reference, which heartloop render draws again;
 #     another scene, or a checkpoint of an older format, refused;
-#  3. (RANKS = 1) SIGTERM during the run: the step finishes, a checkpoint is
+#  3. (RANKS > 1) the reference as the 1-rank reference, within 1e-6;
+#     (RANKS = 1) SIGTERM during the run: the step finishes, a checkpoint is
 #     written, exit 3; resumed with the command the message prints (the
 #     run's --set included): the rows up to the interrupt byte for byte,
 #     the later ones within 1e-6 (the resumed run sets up fresh
@@ -15,6 +16,22 @@
 set -u
 heartloop=$1 work=$2 ranks=$3
 fail() { echo "checkpoint_resume: $*" >&2; exit 1; }
+# close_traces A B TOLERANCE WHAT: every value of two traces.csv within
+# TOLERANCE relative (absolute below 1); prints the largest difference.
+close_traces() {
+  awk -F, -v tolerance="$3" -v what="$4" '
+    NR == FNR { for (i = 1; i <= NF; ++i) a[FNR, i] = $i; n = FNR; next }
+    FNR > 1 {
+      for (i = 1; i <= NF; ++i) {
+        d = a[FNR, i] - $i; if (d < 0) d = -d
+        s = a[FNR, i]; if (s < 0) s = -s; if (s < 1) s = 1
+        if (d > tolerance * s) { printf "row %d column %d: %s vs %s\n", FNR, i, a[FNR, i], $i; bad = 1 }
+        if (d / s > worst) worst = d / s
+      }
+    }
+    END { if (FNR != n) { print "row counts differ"; bad = 1 }
+          printf "largest relative difference %s: %g\n", what, worst; exit bad }' "$1" "$2"
+}
 rm -rf "$work"; mkdir -p "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 launch=""
@@ -76,7 +93,16 @@ done
 [ -f "$work/rendered/S_ff_0006.png" ] || fail "heartloop render wrote no S_ff_0006.png"
 echo "saved states identical after resuming; rendered again from the $ranks-rank run"
 
-[ "$ranks" -gt 1 ] && exit 0
+# On N ranks the run is the 1-rank run (cli.checkpoint_resume_np1's
+# reference) but for the rounding the partition brings (AMG on other
+# subdomains, sums in another order).
+if [ "$ranks" -gt 1 ]; then
+  one_rank="$(dirname "$work")/checkpoint_np1/reference/traces.csv"
+  [ -f "$one_rank" ] || fail "no 1-rank reference: $one_rank"
+  close_traces "$one_rank" "$work/reference/traces.csv" 1e-6 "from the 1-rank run" \
+    || fail "the $ranks-rank run differs from the 1-rank run"
+  exit 0
+fi
 
 # 3. SIGTERM while it runs.
 "$heartloop" run $scene --out "$work/signalled" "$@" --set "coupling/checkpoint interval=0" \
@@ -105,17 +131,6 @@ eval "\"\$heartloop\" run $resume" \
 head -n "$rows" "$work/reference/traces.csv" > "$work/a.csv"
 head -n "$rows" "$work/signalled/traces.csv" > "$work/b.csv"
 cmp -s "$work/a.csv" "$work/b.csv" || fail "rows before the interrupt differ"
-awk -F, -v tolerance=1e-6 '
-  NR == FNR { for (i = 1; i <= NF; ++i) a[FNR, i] = $i; n = FNR; next }
-  FNR > 1 {
-    for (i = 1; i <= NF; ++i) {
-      d = a[FNR, i] - $i; if (d < 0) d = -d
-      s = a[FNR, i]; if (s < 0) s = -s; if (s < 1) s = 1
-      if (d > tolerance * s) { printf "row %d column %d: %s vs %s\n", FNR, i, a[FNR, i], $i; bad = 1 }
-      if (d / s > worst) worst = d / s
-    }
-  }
-  END { if (FNR != n) { print "row counts differ"; bad = 1 }
-        printf "largest relative difference after the interrupt: %g\n", worst; exit bad }' \
-  "$work/reference/traces.csv" "$work/signalled/traces.csv" || fail "traces differ after the interrupt"
+close_traces "$work/reference/traces.csv" "$work/signalled/traces.csv" 1e-6 \
+  "after the interrupt" || fail "traces differ after the interrupt"
 echo "SIGTERM after $stopped ($((rows - 1)) samples), resumed to the end"

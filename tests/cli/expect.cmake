@@ -2,6 +2,7 @@
 #   cmake -DEXIT=<code> [-DSTDOUT=<regex>] [-DNOT_STDOUT=<regex>] [-DSTDERR=<regex>]
 #         [-DONE_LINE_STDERR=ON] [-DABSENT=<path>] [-DPRESENT=<path>]
 #         [-DPRESENT_MATCHES=<regex>]   (the PRESENT file's content)
+#         [-DFRESH=<path>]   (removed first: the command starts from nothing)
 #         -P expect.cmake -- <command> <arguments...>
 set(command "")
 set(after_separator OFF)
@@ -13,9 +14,11 @@ foreach(i RANGE ${last})
     set(after_separator ON)
   endif()
 endforeach()
-if(ABSENT)
-  file(REMOVE_RECURSE "${ABSENT}")
-endif()
+foreach(path IN ITEMS "${ABSENT}" "${FRESH}")
+  if(path)
+    file(REMOVE_RECURSE "${path}")
+  endif()
+endforeach()
 
 execute_process(COMMAND ${command} RESULT_VARIABLE code
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -12,10 +12,11 @@ server on the same port says so (exit 1); SIGTERM stops it with exit 0.
 """
 import http.client
 import json
-import re
 import signal
 import subprocess
 import sys
+
+from replay_harness import Checks, start_server
 
 
 def request(port, method, path, body=None, host=None):
@@ -30,22 +31,12 @@ def request(port, method, path, body=None, host=None):
 
 def main():
     heartloop, run_dir = sys.argv[1:3]
-    server = subprocess.Popen([heartloop, "replay", run_dir, "--port", "0"],
-                              stdout=subprocess.PIPE, text=True)
-    failures = []
-
-    def check(condition, what):
-        print(("ok   " if condition else "FAIL ") + what)
-        if not condition:
-            failures.append(what)
+    server, port = start_server(heartloop, run_dir)
+    check = Checks()
 
     try:
-        line = server.stdout.readline()
-        match = re.match(r"^replay: http://127\.0\.0\.1:(\d+)/$", line.strip())
-        if not match:
-            print("FAIL the server did not print its address: " + repr(line))
+        if port is None:
             return 1
-        port = int(match.group(1))
 
         status, headers, body = request(port, "GET", "/")
         check(status == 200 and b'id="frame"' in body, "GET / serves the page")
@@ -92,7 +83,7 @@ def main():
         server.send_signal(signal.SIGTERM)
         code = server.wait(timeout=30)
     check(code == 0, "SIGTERM stops the server with exit code 0")
-    return 1 if failures else 0
+    return check.exit_code()
 
 
 if __name__ == "__main__":

@@ -101,6 +101,28 @@ namespace
               }).find("truncated.bin: record 'values' is truncated"),
               std::string::npos);
 
+    // A damaged size field (found by tests/fuzz/fuzz_checkpoint_record.cc:
+    // 2^59 doubles were allocated before the read failed): refused from
+    // the bytes left in the file, nothing allocated.
+    const fs::path huge = scratch("huge.bin");
+    fs::copy_file(file, huge, fs::copy_options::overwrite_existing);
+    {
+      std::fstream patch(huge, std::ios::in | std::ios::out | std::ios::binary);
+      const std::uint64_t size = std::uint64_t(1) << 62;
+      patch.seekp(8 + 4 + 4 + 8 + 8 + 4 + 6); // the size of "values"
+      patch.write(reinterpret_cast<const char *>(&size), sizeof size);
+    }
+    EXPECT_NE(message([&]() {
+                BinaryReader        reader(huge);
+                double              time;
+                std::vector<double> values;
+                reader.get("time", time);
+                reader.get("values", values);
+              })
+                .find("huge.bin: record 'values' is truncated (it declares "
+                      "4611686018427387904 bytes, 109 are left"),
+              std::string::npos);
+
     // Not a checkpoint at all.
     const fs::path foreign = scratch("foreign.bin");
     std::ofstream(foreign) << "# vtk DataFile Version 3.0\n";

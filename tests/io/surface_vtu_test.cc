@@ -336,6 +336,66 @@ namespace
       std::string::npos);
   }
 
+  // Found by tests/fuzz/fuzz_vtu_surface.cc: VTK 9.1 dereferences a null
+  // array for a field-data array of a type it does not know (a
+  // segmentation fault); both readers refuse it first, naming the array.
+  TEST(SurfaceVtu, ArrayOfUnknownTypeIsRefused)
+  {
+    const std::vector<std::array<double, 3>> points = {{{0, 0, 0}},
+                                                       {{1, 0, 0}},
+                                                       {{1, 1, 0}},
+                                                       {{0, 1, 0}}};
+    const TemporaryFolder                    folder;
+    const fs::path    file = folder.path() / "float63.vtu";
+    std::string       text = ascii_vtu(points, {{0, 1, 2, 3}}, {9}, "");
+    const std::string grid = "<UnstructuredGrid>\n";
+    text.insert(text.find(grid) + grid.size(),
+                "<FieldData><DataArray type=\"Float63\" Name=\"TimeValue\" "
+                "NumberOfTuples=\"1\" format=\"ascii\">0.125</DataArray>"
+                "</FieldData>\n");
+    std::ofstream(file) << text;
+    for (const bool quads : {true, false})
+      {
+        const std::string error =
+          quads ? error_of(
+                    [](const fs::path &f) { solver::io::read_surface_vtu(f); },
+                    file)
+                : error_of(
+                    [](const fs::path &f) { solver::io::read_vtu_surface(f); },
+                    file);
+        EXPECT_NE(error.find(file.string() + ": not a readable VTU file (array "
+                                             "'TimeValue' of unknown type "
+                                             "'Float63')"),
+                  std::string::npos)
+          << error;
+      }
+  }
+
+  // Found by tests/fuzz/fuzz_vtu_surface.cc: an empty TimeValue array was
+  // read at index 0 (a segmentation fault); refused by name.
+  TEST(SurfaceVtu, EmptyTimeValueIsRefused)
+  {
+    const std::vector<std::array<double, 3>> points = {{{0, 0, 0}},
+                                                       {{1, 0, 0}},
+                                                       {{1, 1, 0}},
+                                                       {{0, 1, 0}}};
+    const TemporaryFolder                    folder;
+    const fs::path    file = folder.path() / "empty_time.vtu";
+    std::string       text = ascii_vtu(points, {{0, 1, 2, 3}}, {9}, "");
+    const std::string grid = "<UnstructuredGrid>\n";
+    text.insert(text.find(grid) + grid.size(),
+                "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" "
+                "NumberOfTuples=\"0\" format=\"ascii\"></DataArray>"
+                "</FieldData>\n");
+    std::ofstream(file) << text;
+    const std::string error =
+      error_of([](const fs::path &f) { solver::io::read_surface_vtu(f); },
+               file);
+    EXPECT_NE(error.find(file.string() + ": field 'TimeValue' has no value"),
+              std::string::npos)
+      << error;
+  }
+
   TEST(SurfaceVtu, UnwritableFileNamesIt)
   {
     const TemporaryFolder folder;

@@ -183,6 +183,9 @@ namespace
     expect_refused("{\"frames\":\n oops}\n", "--script", 2);
     // Nothing at all.
     expect_refused("", "--script", 1);
+    // A number beyond a double (the class fuzz_state_file found in state
+    // files): located, not nlohmann's out_of_range.
+    expect_refused("{\"frames\": [\n {\"repeat\": 1e400}]}\n", "--script", 2);
   }
 
   TEST(ReplayScript, MissingFile)

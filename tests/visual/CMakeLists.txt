@@ -188,3 +188,5 @@ foreach(frame 0000 0001 0002)
                    --diff ${WORK}/diff_replay_${frame}.png)
   set_tests_properties(visual.replay_${frame} PROPERTIES FIXTURES_REQUIRED replay_frames LABELS visual)
 endforeach()
+
+heartloop_count_mpi_ranks()
