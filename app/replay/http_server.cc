@@ -164,6 +164,7 @@ namespace app
     buffer_.erase(0, body_start_ + body_length_);
     body_start_  = 0;
     body_length_ = 0;
+    scanned_     = 0;
     status_      = Status::incomplete;
     request_     = HttpRequest();
     if (!buffer_.empty())
@@ -183,11 +184,14 @@ namespace app
     if (body_start_ == 0)
       {
         // Lines end with CRLF; a bare LF is read as one too (RFC 9112 2.2).
-        std::size_t end = buffer_.find("\n\r\n");
+        // The search resumes where the last one stopped: a client sending
+        // its headers a byte at a time costs linear time, not quadratic.
+        std::size_t end = buffer_.find("\n\r\n", scanned_);
         std::size_t gap = 3;
-        if (const std::size_t bare = buffer_.find("\n\n");
+        if (const std::size_t bare = buffer_.find("\n\n", scanned_);
             bare != std::string::npos && bare < end)
           end = bare, gap = 2;
+        scanned_ = buffer_.size() < 3 ? 0 : buffer_.size() - 3;
         if (end == std::string::npos)
           return buffer_.size() > limits_.max_header_bytes
                    ? refuse(431,
@@ -234,16 +238,21 @@ namespace app
             const std::string name  = lines[i].substr(0, colon);
             if (colon == std::string::npos || !is_token(name))
               return refuse(400, "bad header line");
-            request_.headers[lower_case(name)] =
-              trimmed(lines[i].substr(colon + 1));
+            const std::string key   = lower_case(name);
+            const std::string value = trimmed(lines[i].substr(colon + 1));
+            // Two lengths that differ would frame the body two ways.
+            if (key == "content-length" && request_.headers.count(key) != 0 &&
+                request_.headers[key] != value)
+              return refuse(400, "two different Content-Length headers");
+            request_.headers[key] = value;
           }
 
-        if (!request_.header("transfer-encoding").empty())
+        if (request_.headers.count("transfer-encoding") != 0)
           return refuse(501, "send the body with Content-Length");
         const std::string length = request_.header("content-length");
-        if (length.empty())
+        if (request_.headers.count("content-length") == 0)
           body_length_ = 0;
-        else if (length.size() > 12 ||
+        else if (length.empty() || length.size() > 12 ||
                  !std::all_of(length.begin(), length.end(), [](const char c) {
                    return std::isdigit(static_cast<unsigned char>(c));
                  }))
@@ -323,8 +332,10 @@ namespace app
   {
     for (;;)
       {
+        // A listener of -1 is left out by poll.
+        const bool          listening = Clock::now() >= listener_paused_until_;
         std::vector<pollfd> watched{{stop_fd, POLLIN, 0},
-                                    {listener_, POLLIN, 0}};
+                                    {listening ? listener_ : -1, POLLIN, 0}};
         for (const Connection &connection : connections_)
           watched.push_back(
             {connection.socket,
@@ -370,7 +381,14 @@ namespace app
         const int socket_fd =
           accept4(listener_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
         if (socket_fd < 0)
-          return; // EAGAIN: no more; other errors: the client is gone
+          {
+            // Out of descriptors: the listener stays readable, so it is
+            // left alone a while rather than polled in a busy loop.
+            if (errno == EMFILE || errno == ENFILE)
+              listener_paused_until_ =
+                Clock::now() + std::chrono::milliseconds(100);
+            return; // EAGAIN: no more; other errors: the client is gone
+          }
         if (connections_.size() >= limits_.max_connections)
           {
             // A fresh socket's send buffer takes this short answer at once.
@@ -469,6 +487,8 @@ namespace app
                                MSG_NOSIGNAL);
         if (n < 0)
           return errno == EAGAIN || errno == EINTR;
+        if (n == 0)
+          return true; // nothing taken: wait for POLLOUT
         connection.written += n;
       }
     connection.answer.clear();
@@ -495,18 +515,16 @@ namespace app
     if (now - connection.request_start <= limits_.request_timeout &&
         now - connection.last_byte <= limits_.idle_timeout)
       return false;
-    // One try to say why; the connection is closed whatever the client does.
-    const std::string late =
-      serialized(HttpResponse::refusal(
+    // Say why, then close after the drain (a second at most) whatever the
+    // client does, so that the answer is not lost to a reset.
+    queue_answer(connection,
+                 HttpResponse::refusal(
                    408,
                    "the request came too slowly (it must come whole within " +
                      std::to_string(limits_.request_timeout.count() / 1000) +
                      " s, with no pause over " +
                      std::to_string(limits_.idle_timeout.count() / 1000) +
-                     " s)"),
-                 true);
-    [[maybe_unused]] const ssize_t sent =
-      send(connection.socket, late.data(), late.size(), MSG_NOSIGNAL);
-    return true;
+                     " s)"));
+    return false;
   }
 } // namespace app

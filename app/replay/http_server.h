@@ -102,6 +102,7 @@ namespace app
 
     HttpLimits   limits_;
     std::string  buffer_;
+    std::size_t  scanned_     = 0; ///< of buffer_, for the headers' end
     std::size_t  body_start_  = 0; ///< 0 until the headers are read
     std::size_t  body_length_ = 0;
     Status       status_      = Status::incomplete;
@@ -167,8 +168,8 @@ namespace app
     bool
     write_to(Connection &connection, const Handler &handler);
 
-    /// Whether @p connection has outlived a deadline (with a 408 if a
-    /// request was coming too slowly): it is to be closed.
+    /// Whether @p connection has outlived a deadline: it is to be closed
+    /// (a request coming too slowly is answered 408 first, then closed).
     bool
     expired(Connection &connection, Clock::time_point now);
 
@@ -177,6 +178,7 @@ namespace app
 
     HttpLimits              limits_;
     int                     listener_ = -1;
+    Clock::time_point       listener_paused_until_{};
     std::vector<Connection> connections_;
   };
 } // namespace app

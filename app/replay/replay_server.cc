@@ -14,6 +14,8 @@
 #include <sys/signalfd.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <memory>
 
@@ -46,6 +48,12 @@ namespace app
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
     const int stop_fd = signalfd(-1, &stop_signals, SFD_CLOEXEC);
+    if (stop_fd < 0)
+      {
+        std::cerr << "heartloop: replay failed: no signal descriptor ("
+                  << std::strerror(errno) << ")\n";
+        return run_failure;
+      }
 
     std::unique_ptr<ReplaySession> session;
     const auto                     with_session = [&] {
@@ -132,8 +140,10 @@ namespace app
     std::cerr << "replay: " << run.folder().string() << ", " << run.n_states()
               << " saved states, frames " << size.first << 'x' << size.second
               << "; Ctrl-C stops\n";
-    const std::string shown_host =
-      options.host == "0.0.0.0" ? "127.0.0.1" : options.host;
+    const std::string shown_host = options.host == "0.0.0.0" ? "127.0.0.1"
+                                   : options.host.find(':') != std::string::npos
+                                     ? "[" + options.host + "]" // IPv6
+                                     : options.host;
     std::cout << "replay: http://" << shown_host << ':' << port << "/"
               << std::endl;
 

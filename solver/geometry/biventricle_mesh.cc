@@ -1,5 +1,5 @@
-// gmsh on rank 0 (in a child process), broadcast, deal.II triangulation,
-// boundary ids.
+// gmsh on rank 0 (a user's file in a child process), broadcast, deal.II
+// triangulation, boundary ids.
 #include "solver/geometry/biventricle_mesh.h"
 
 #include "solver/core/input_error.h"
@@ -15,6 +15,8 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
+#include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -264,13 +266,11 @@ namespace solver::geometry
     {
       const auto refusal = [&](const std::string &why) {
         RawMesh failed;
-        failed.error = p.source == BiventricleParameters::Source::file
-                         ? "geometry/mesh file|'" + p.mesh_file + "': " + why
-                         : "geometry/mesh size|gmsh: " + why;
+        failed.error = "geometry/mesh file|'" + p.mesh_file + "': " + why;
         return failed;
       };
       int channel[2];
-      if (pipe(channel) != 0)
+      if (pipe2(channel, O_CLOEXEC) != 0)
         return build_on_root(p); // no pipe: read in this process
       std::fflush(nullptr);
       const pid_t child = fork();
@@ -286,6 +286,10 @@ namespace solver::geometry
           // of the parent's (MPI's backtrace, a fuzzer's report).
           for (const int crash : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL})
             std::signal(crash, SIG_DFL);
+          // Gone with its parent (a killed job), not left parsing.
+          prctl(PR_SET_PDEATHSIG, SIGKILL);
+          if (getppid() == 1)
+            _exit(1);
           close(channel[0]);
           RawMesh mesh;
           try
@@ -319,14 +323,19 @@ namespace solver::geometry
             break;
         }
       close(channel[0]);
-      int status = 0;
-      while (waitpid(child, &status, 0) < 0 && errno == EINTR)
+      int   status = 0;
+      pid_t waited = -1;
+      while ((waited = waitpid(child, &status, 0)) < 0 && errno == EINTR)
         {
         }
+      if (waited != child) // reaped elsewhere (SIGCHLD ignored): unknown
+        return refusal("gmsh's reading process was lost");
       if (WIFSIGNALED(status))
         return refusal("gmsh crashed reading it (" +
-                       std::string(strsignal(WTERMSIG(status))) +
-                       "): a malformed file");
+                       std::string(strsignal(WTERMSIG(status))) + ")" +
+                       (WTERMSIG(status) == SIGKILL
+                          ? ": out of memory, or killed"
+                          : ": a malformed file"));
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty())
         return refusal("gmsh failed reading it");
       return dealii::Utilities::unpack<RawMesh>(bytes, false);
@@ -414,7 +423,24 @@ namespace solver::geometry
     const MPI_Comm comm = triangulation.get_communicator();
     RawMesh        mesh;
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      mesh = build_in_child(parameters_);
+      try
+        {
+          // A user's file is read in a child process, the idealized
+          // geometry (no file) in this one.
+          mesh = parameters_.source == BiventricleParameters::Source::file
+                   ? build_in_child(parameters_)
+                   : build_on_root(parameters_);
+        }
+      catch (const std::exception &error)
+        {
+          // Said on every rank: the others wait in the broadcast.
+          mesh = RawMesh();
+          mesh.error =
+            (parameters_.source == BiventricleParameters::Source::file
+               ? "geometry/mesh file|'" + parameters_.mesh_file + "': "
+               : std::string("geometry/mesh size|")) +
+            "gmsh failed (" + error.what() + ")";
+        }
     mesh = dealii::Utilities::MPI::broadcast(comm, mesh, 0);
     if (!mesh.error.empty())
       {

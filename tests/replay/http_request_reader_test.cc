@@ -62,6 +62,11 @@ TEST(HttpRequestReader, RefusesWhatItCannotRead)
               "POST / HTTP/1.1\r\nContent-Length: 99999999999999999\r\n\r\n"),
             400);
   EXPECT_EQ(refusal("POST / HTTP/1.1\r\nContent-Length: 9\r\n\r\n"), 413);
+  EXPECT_EQ(refusal("POST / HTTP/1.1\r\nContent-Length:\r\n\r\n"), 400);
+  EXPECT_EQ(refusal("POST / HTTP/1.1\r\nContent-Length: 1\r\n"
+                    "Content-Length: 2\r\n\r\nab"),
+            400);
+  EXPECT_EQ(refusal("POST / HTTP/1.1\r\nTransfer-Encoding:\r\n\r\n"), 501);
   EXPECT_EQ(refusal("POST / HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\n"),
             501);
   // Headers over the limit are refused before they end.
