@@ -135,16 +135,16 @@ def main():
         seconds, status = normal_request(port)
         check(status == 200, f"a normal request afterwards: {status} in {seconds:.3f} s")
 
-        stubborn = SlowClients(port, 30)
-        clients.append(stubborn)
+        lingering = SlowClients(port, 30)
+        clients.append(lingering)
         for _ in range(3):
-            stubborn.tick()
+            lingering.tick()
             time.sleep(0.4)
         started = time.monotonic()
         server.send_signal(signal.SIGTERM)
         code = None
         while code is None and time.monotonic() - started < 10:
-            stubborn.tick()
+            lingering.tick()
             code = server.poll()
             time.sleep(0.05)
         seconds = time.monotonic() - started

@@ -6,6 +6,7 @@
 #include "solver/core/input_error.h"
 #include "solver/core/scene.h"
 #include "tests/fuzz/fuzz_support.h"
+#include "tests/fuzz/scene_fuzzing.h"
 
 #include <cstdint>
 #include <fstream>
@@ -35,17 +36,7 @@ LLVMFuzzerInitialize(int *, char ***)
 extern "C" int
 LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-  const fs::path file = fuzz_support::input_file("input.prm", data, size);
-  try
-    {
-      solver::core::Scene scene(app::HeartloopParameters::declare);
-      scene.read(file);
-      app::HeartloopParameters parameters;
-      parameters.parse(scene);
-    }
-  catch (const solver::core::InputError &)
-    {
-      // the documented refusal
-    }
+  fuzz_support::read_and_parse_scene(
+    fuzz_support::input_file("input.prm", data, size));
   return 0;
 }
