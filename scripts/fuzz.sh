@@ -72,8 +72,9 @@ run_target() {
   # VTK 9.1 allocates the size a compressed block's header declares
   # (docs/verification.md: known, not ours): in fork mode its out-of-memory
   # reports are counted, not findings; crashes still are.
+  # Fork mode ignores timeouts unless told not to: a hang stays a finding.
   local mode=""
-  [ "$target" = vtu_surface ] && mode="-fork=1 -ignore_ooms=1"
+  [ "$target" = vtu_surface ] && mode="-fork=1 -ignore_ooms=1 -ignore_timeouts=0"
   local status=0
   # -timeout: an input that takes 10 s is a hang; allocations above
   # -rss_limit_mb are findings (sizes read from a file and trusted).
@@ -85,6 +86,12 @@ run_target() {
     "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -detect_leaks=$leaks \
       -print_final_stats=1 -artifact_prefix="$artifacts/" $mode ${FUZZ_FLAGS:-} "$corpus" \
       >"$log" 2>&1) || status=$?
+  # Fork mode exits with its last child's exit code, even an ignored one
+  # (libFuzzer's FuzzerFork.cpp): a last job that ran out of memory (71)
+  # is no finding; a finding is the child's log printed whole.
+  if [ -n "$mode" ] && [ $status -eq 71 ] && ! grep -q 'INFO: log from the inner process' "$log"; then
+    status=0
+  fi
   # libFuzzer's last status line: executions, coverage (cov), features (ft).
   grep -E '^#[0-9]+' "$log" | tail -1 >&2 || true
   grep -E '^stat::number_of_executed_units' "$log" >&2 || true
