@@ -85,6 +85,9 @@ heartloop_setup_plain_target(heartloop_ionic)
 target_link_libraries(heartloop_ionic PUBLIC heartloop_io nlohmann_json::nlohmann_json)
 set_source_files_properties(solver/ep/ttp06_kernel.cc PROPERTIES
   COMPILE_OPTIONS "-O3;-march=native;-fno-math-errno")
+# The monodomain matrices are rebuilt every mechanics step (MEF).
+set_source_files_properties(solver/ep/diffusion_assembler.cc PROPERTIES
+  COMPILE_OPTIONS "-O3;-march=native")
 
 # RDQ18-ANN active force (paper Sec. 2.2.2); the weights ship in assets/.
 add_library(heartloop_activation STATIC
@@ -158,6 +161,7 @@ add_library(heartloop_ep STATIC
   solver/ep/ep_run_parameters.cc
   solver/ep/fast_layer.cc
   solver/ep/monodomain_parameters.cc
+  solver/ep/diffusion_assembler.cc
   solver/ep/monodomain_solver.cc
   solver/ep/prepaced_cell.cc)
 heartloop_setup_dealii_target(heartloop_ep)

@@ -99,6 +99,7 @@ set_tests_properties(fibers.mpi_two_ranks PROPERTIES LABELS "unit;mpi"
 
 heartloop_unit_test(monodomain_tests MPI
   SOURCES ep/monodomain_test.cc ep/fast_layer_test.cc ep/conduction_velocity_test.cc
+          ep/diffusion_assembler_test.cc
   LIBRARIES heartloop_verification)
 
 # The coarsest Niederer slab on two MPI ranks against each rank alone.

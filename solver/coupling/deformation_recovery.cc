@@ -171,20 +171,12 @@ namespace solver::coupling
       }
   }
 
-  ep::MonodomainSolver::DeformationGradient
-  DeformationRecovery::deformation_gradient() const
+  ep::DisplacementGradient
+  DeformationRecovery::displacement_gradient() const
   {
-    return [this](const dealii::FEValues<3>         &fe_values,
-                  std::vector<dealii::Tensor<2, 3>> &F) {
-      std::vector<double> component(fe_values.n_quadrature_points);
-      for (unsigned q = 0; q < F.size(); ++q)
-        F[q] = dealii::unit_symmetric_tensor<3>();
-      for (unsigned c = 0; c < 9; ++c)
-        {
-          fe_values.get_function_values(ep_gradient_[c], component);
-          for (unsigned q = 0; q < F.size(); ++q)
-            F[q][c / 3][c % 3] += component[q];
-        }
-    };
+    ep::DisplacementGradient G;
+    for (unsigned c = 0; c < 9; ++c)
+      G[c] = &ep_gradient_[c];
+    return G;
   }
 } // namespace solver::coupling

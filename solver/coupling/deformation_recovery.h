@@ -45,8 +45,10 @@ namespace solver::coupling
 
     /// F = I + G at the quadrature points of an EP cell (reads this object:
     /// it must outlive the function's use).
-    ep::MonodomainSolver::DeformationGradient
-    deformation_gradient() const;
+    /// G at the EP nodes, for MonodomainSolver::set_deformation (refers to
+    /// this object's vectors, renewed by update()).
+    ep::DisplacementGradient
+    displacement_gradient() const;
 
     /// The recovered component G_ij on the EP mesh (ghosted).
     const Vector &

@@ -196,7 +196,7 @@ namespace solver::coupling
     if (!deformation_)
       return;
     deformation_->update(mechanics_->displacement());
-    ep_->set_deformation(deformation_->deformation_gradient());
+    ep_->set_deformation(deformation_->displacement_gradient());
   }
 
   void

@@ -75,8 +75,9 @@ namespace solver::ep
     fraction_.assign(dofs.get_triangulation().n_active_cells(), 0.0);
     std::vector<dealii::types::global_dof_index> cell_dofs(8);
     std::array<double, 8>                        phi;
+    // Owned and ghost cells: the assembly of owned rows needs both.
     for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
+      if (!cell->is_artificial())
         {
           // FE_Q(1) numbers its dofs as the vertices, lexicographically.
           cell->get_dof_indices(cell_dofs);

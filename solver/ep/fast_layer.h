@@ -38,7 +38,8 @@ namespace solver::ep
     /// @param[in] threshold epsilon [-].
     FastLayer(const fibers::FiberField &fibers, double threshold);
 
-    /// theta_K of a locally owned cell, indexed by its active_cell_index().
+    /// theta_K of a locally owned or ghost cell, indexed by its
+    /// active_cell_index().
     double
     fraction(const unsigned int active_cell_index) const
     {

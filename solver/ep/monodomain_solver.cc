@@ -53,14 +53,6 @@ namespace solver::ep
      */
     constexpr double applied_current_factor = 1.0 / (1e2 * 1e-2);
 
-    dealii::Tensor<1, 3>
-    unit(const dealii::Tensor<1, 3> &direction)
-    {
-      const double norm = direction.norm();
-      Assert(norm > 0, dealii::ExcMessage("zero fiber direction"));
-      return direction / norm;
-    }
-
     /// Distance from @p point to the half-line from @p origin along the
     /// unit vector @p direction.
     double
@@ -345,7 +337,7 @@ namespace solver::ep
     previous_potential_ = potential_;
     activation_owned_   = -1;
 
-    assemble_matrices();
+    assemble_matrices(1.0);
   }
 
   MonodomainSolver::~MonodomainSolver() = default;
@@ -370,16 +362,16 @@ namespace solver::ep
   }
 
   void
-  MonodomainSolver::set_deformation(DeformationGradient F)
+  MonodomainSolver::set_deformation(const DisplacementGradient &G)
   {
-    deformation_        = std::move(F);
+    deformation_        = G;
     matrices_assembled_ = false;
   }
 
   void
-  MonodomainSolver::assemble_matrices()
+  MonodomainSolver::assemble_matrices(const double alpha)
   {
-    if (mass_matrix_.m() == 0)
+    if (!assembler_)
       {
         dealii::DynamicSparsityPattern pattern(locally_relevant_);
         dealii::DoFTools::make_sparsity_pattern(*dof_handler_, pattern);
@@ -391,130 +383,35 @@ namespace solver::ep
                             locally_owned_,
                             pattern,
                             communicator_);
-        stiffness_matrix_.reinit(locally_owned_,
-                                 locally_owned_,
-                                 pattern,
-                                 communicator_);
         system_matrix_.reinit(mass_matrix_);
+        // sigma / (chi C_m) in m^2/ms (see the class documentation).
+        const double scale =
+          diffusivity_factor /
+          (parameters_.surface_to_volume * parameters_.membrane_capacitance);
+        const auto scaled = [scale](const Conductivities &sigma) {
+          return std::array<double, 3>{{scale * sigma.longitudinal,
+                                        scale * sigma.transversal,
+                                        scale * sigma.normal}};
+        };
+        assembler_ =
+          std::make_unique<DiffusionAssembler>(*dof_handler_,
+                                               fibers_,
+                                               fast_layer_,
+                                               scaled(parameters_.myocardium),
+                                               scaled(parameters_.fast_layer),
+                                               mass_matrix_);
       }
-    else // a new deformation: same pattern
-      {
-        mass_matrix_      = 0;
-        stiffness_matrix_ = 0;
-      }
-
-    dealii::FEValues<3> fe_values(dof_handler_->get_fe(),
-                                  dealii::QGauss<3>(n_quadrature_points_1d),
-                                  dealii::update_values |
-                                    dealii::update_gradients |
-                                    dealii::update_quadrature_points |
-                                    dealii::update_JxW_values);
-    const unsigned n_dofs_per_cell = dof_handler_->get_fe().n_dofs_per_cell();
-    const unsigned n_q             = fe_values.n_quadrature_points;
-
-    // Directions at the quadrature points, one scalar component at a time.
-    std::array<std::array<std::vector<double>, 3>, 3> directions;
-    for (auto &direction : directions)
-      for (auto &component : direction)
-        component.resize(n_q);
-    std::vector<dealii::Tensor<2, 3>> F(n_q,
-                                        dealii::unit_symmetric_tensor<3>());
-
-    const double scale =
-      diffusivity_factor /
-      (parameters_.surface_to_volume * parameters_.membrane_capacitance);
-    const std::array<double, 3> sigma_myo{{parameters_.myocardium.longitudinal,
-                                           parameters_.myocardium.transversal,
-                                           parameters_.myocardium.normal}};
-    const std::array<double, 3> sigma_fast{{parameters_.fast_layer.longitudinal,
-                                            parameters_.fast_layer.transversal,
-                                            parameters_.fast_layer.normal}};
-    const std::array<const std::array<fibers::FiberField::Vector, 3> *, 3>
-      fields{{&fibers_.f0, &fibers_.s0, &fibers_.n0}};
-
-    dealii::FullMatrix<double> cell_mass(n_dofs_per_cell, n_dofs_per_cell);
-    dealii::FullMatrix<double> cell_stiffness(n_dofs_per_cell, n_dofs_per_cell);
-    std::vector<global_dof_index> dofs(n_dofs_per_cell);
-    bool                          inverted = false;
-    for (const auto &cell : dof_handler_->active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          fe_values.reinit(cell);
-          for (unsigned k = 0; k < 3; ++k)
-            for (unsigned d = 0; d < 3; ++d)
-              fe_values.get_function_values((*fields[k])[d], directions[k][d]);
-          const double theta = fast_layer_.fraction(cell->active_cell_index());
-          if (deformation_)
-            deformation_(fe_values, F);
-
-          cell_mass      = 0;
-          cell_stiffness = 0;
-          for (unsigned q = 0; q < n_q; ++q)
-            {
-              // Paper Sec. 2.2.1: D from the renormalized Q1 interpolants of
-              // the nodal directions, pushed forward by F, then pulled back.
-              // sigma_k(phi_fast), the layer averaged over the cell
-              // (FastLayer).
-              std::array<double, 3> sigma;
-              for (unsigned k = 0; k < 3; ++k)
-                sigma[k] =
-                  sigma_myo[k] + theta * (sigma_fast[k] - sigma_myo[k]);
-              dealii::Tensor<2, 3> D;
-              for (unsigned k = 0; k < 3; ++k)
-                {
-                  dealii::Tensor<1, 3> a;
-                  for (unsigned d = 0; d < 3; ++d)
-                    a[d] = directions[k][d][q];
-                  const dealii::Tensor<1, 3> Fa = F[q] * unit(a);
-                  D += sigma[k] / (Fa * Fa) * dealii::outer_product(Fa, Fa);
-                }
-              const double J = dealii::determinant(F[q]);
-              if (!(J > 0)) // reported on all ranks after the loop
-                {
-                  inverted = true;
-                  continue;
-                }
-              const dealii::Tensor<2, 3> F_inverse = dealii::invert(F[q]);
-              const dealii::Tensor<2, 3> D_reference =
-                (scale * J) * F_inverse * D * dealii::transpose(F_inverse);
-              const double JxW = fe_values.JxW(q);
-              for (unsigned i = 0; i < n_dofs_per_cell; ++i)
-                {
-                  const dealii::Tensor<1, 3> flux =
-                    D_reference * fe_values.shape_grad(i, q);
-                  const double phi_i = fe_values.shape_value(i, q);
-                  for (unsigned j = 0; j < n_dofs_per_cell; ++j)
-                    {
-                      cell_mass(i, j) +=
-                        J * phi_i * fe_values.shape_value(j, q) * JxW;
-                      cell_stiffness(i, j) +=
-                        flux * fe_values.shape_grad(j, q) * JxW;
-                    }
-                }
-            }
-          cell->get_dof_indices(dofs);
-          mass_matrix_.add(dofs, cell_mass);
-          stiffness_matrix_.add(dofs, cell_stiffness);
-        }
-    mass_matrix_.compress(dealii::VectorOperation::add);
-    stiffness_matrix_.compress(dealii::VectorOperation::add);
-    AssertThrow(dealii::Utilities::MPI::max(inverted ? 1 : 0, communicator_) ==
-                  0,
-                dealii::ExcMessage("deformation gradient with det F <= 0 on "
-                                   "the electrophysiology mesh"));
+    assembler_->assemble(deformation_,
+                         alpha / parameters_.time_step,
+                         mass_matrix_,
+                         system_matrix_);
     matrices_assembled_ = true;
-    system_alpha_       = 0;
+    system_alpha_       = alpha;
   }
 
   void
-  MonodomainSolver::build_system(const double alpha)
+  MonodomainSolver::update_preconditioner(const double alpha)
   {
-    // In place (the AMG refers to this matrix).
-    system_matrix_ = 0;
-    system_matrix_.add(1.0, stiffness_matrix_);
-    system_matrix_.add(alpha / parameters_.time_step, mass_matrix_);
-    system_alpha_ = alpha;
-
     if (alpha != preconditioner_alpha_ || rebuild_preconditioner_)
       {
         preconditioner_.initialize(system_matrix_,
@@ -554,13 +451,13 @@ namespace solver::ep
       if (stimuli_[s].is_active(next_time, parameters_.pacing_period))
         for (const unsigned i : stimulus_nodes_[s])
           load[i] += stimuli_[s].amplitude * to_per_capacitance;
-    if (!matrices_assembled_)
-      assemble_matrices();
+    if (!matrices_assembled_ || system_alpha_ != alpha)
+      assemble_matrices(alpha);
     mass_matrix_.vmult(rhs_, work_);
 
-    // 3. Implicit diffusion.
-    if (system_alpha_ != alpha || rebuild_preconditioner_)
-      build_system(alpha);
+    // 3. Implicit diffusion (the AMG refers to system_matrix_, rebuilt in
+    // place).
+    update_preconditioner(alpha);
     double *guess = work_.begin();
     for (unsigned i = 0; i < n_owned; ++i)
       guess[i] = extrapolated_[i];

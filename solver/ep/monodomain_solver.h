@@ -3,6 +3,7 @@
 // (Trilinos), MPI-parallel. Needs the fiber field of solver/fibers.
 #pragma once
 
+#include "solver/ep/diffusion_assembler.h"
 #include "solver/ep/fast_layer.h"
 #include "solver/ep/monodomain_parameters.h"
 #include "solver/fibers/fiber_field.h"
@@ -66,7 +67,8 @@ namespace solver::ep
    * dof; the nodal currents are interpolated by the Q1 basis and integrated
    * with the consistent mass (the same M_J as the time derivative). The
    * matrix and its AMG preconditioner are built once (once more after the
-   * single BDF1 start step, and again after set_deformation()).
+   * single BDF1 start step, and again after set_deformation(); the assembly
+   * is DiffusionAssembler's).
    *
    * Units: mesh coordinates in metres (the project's convention), time in
    * ms, potential in mV, I_ion in pA/pF (= uA/uF = mV/ms), parameters in the
@@ -78,15 +80,6 @@ namespace solver::ep
   {
   public:
     using Vector = dealii::TrilinosWrappers::MPI::Vector;
-
-    /**
-     * The deformation gradient at the quadrature points of a locally owned
-     * cell: fills @p F (one tensor per point of @p fe_values, already sized)
-     * for the cell @p fe_values was reinitialized on.
-     */
-    using DeformationGradient =
-      std::function<void(const dealii::FEValues<3>         &fe_values,
-                         std::vector<dealii::Tensor<2, 3>> &F)>;
 
     /**
      * Sets up dofs, stimuli (parameters.protocol), the matrices and the
@@ -121,13 +114,13 @@ namespace solver::ep
     set_cell_state(const Ttp06State &state);
 
     /**
-     * Uses @p F for the diffusion and mass terms from the next step on
-     * (reassembly in place; the AMG is kept while CG converges about as
-     * fast as with a fresh one). An empty function means F = I.
-     * @param[in] F copied; anything it refers to must outlive its use.
+     * Uses F = I + @p G for the diffusion and mass terms from the next step
+     * on (reassembly in place; the AMG is kept while CG converges about as
+     * fast as with a fresh one). All null means F = I.
+     * @param[in] G pointers copied; the vectors must outlive their use.
      */
     void
-    set_deformation(DeformationGradient F);
+    set_deformation(const DisplacementGradient &G);
 
     /// Advances one step, t^n -> t^{n+1} = t^n + tau.
     void
@@ -181,6 +174,13 @@ namespace solver::ep
       return *dof_handler_;
     }
 
+    /// K + (alpha/tau) M_J of the last step (the pattern for benchmarks).
+    const dealii::TrilinosWrappers::SparseMatrix &
+    system_matrix() const
+    {
+      return system_matrix_;
+    }
+
     /// The fast endocardial layer the conductivities use.
     const FastLayer &
     fast_layer() const
@@ -232,11 +232,13 @@ namespace solver::ep
     write_vtu(const std::string &path) const;
 
   private:
+    /// M_J and the system matrix K + (alpha/tau) M_J.
     void
-    assemble_matrices();
+    assemble_matrices(double alpha);
 
+    /// A new AMG when alpha changed or renew_preconditioner() asked.
     void
-    build_system(double alpha);
+    update_preconditioner(double alpha);
 
     void
     update_activation_times(const Vector &old_potential);
@@ -253,9 +255,10 @@ namespace solver::ep
     /// Per stimulus, the local indices (into the owned range) of its nodes.
     std::vector<std::vector<unsigned>> stimulus_nodes_;
 
-    DeformationGradient                       deformation_;
-    dealii::TrilinosWrappers::SparseMatrix    mass_matrix_;      ///< M_J
-    dealii::TrilinosWrappers::SparseMatrix    stiffness_matrix_; ///< K
+    DisplacementGradient                   deformation_{};
+    std::unique_ptr<DiffusionAssembler>    assembler_;
+    dealii::TrilinosWrappers::SparseMatrix mass_matrix_; ///< M_J
+    /// K + (alpha/tau) M_J, assembled together with M_J.
     dealii::TrilinosWrappers::SparseMatrix    system_matrix_;
     dealii::TrilinosWrappers::PreconditionAMG preconditioner_;
     double system_alpha_; ///< alpha of system_matrix_, 0: not built

@@ -113,21 +113,23 @@ namespace
     EXPECT_LT(dealii::Utilities::MPI::max(node_error, MPI_COMM_WORLD), 1e-9);
 
     // F = I + A at the quadrature points of the EP cells.
-    dealii::FEValues<3>       values(meshes.scalar_fe,
+    // (the Q1 interpolant of the nodal G the EP assembly uses)
+    dealii::FEValues<3>                    values(meshes.scalar_fe,
                                dealii::QGauss<3>(2),
                                dealii::update_values);
-    std::vector<Tensor<2, 3>> F(values.n_quadrature_points);
-    const auto                deformation = recovery.deformation_gradient();
-    double                    error       = 0;
+    const solver::ep::DisplacementGradient G = recovery.displacement_gradient();
+    std::vector<double> component(values.n_quadrature_points);
+    double              error = 0;
     for (const auto &cell : meshes.ep_dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           values.reinit(cell);
-          deformation(values, F);
-          for (const Tensor<2, 3> &f : F)
-            error =
-              std::max(error,
-                       (f - dealii::unit_symmetric_tensor<3>() - A).norm());
+          for (unsigned c = 0; c < 9; ++c)
+            {
+              values.get_function_values(*G[c], component);
+              for (const double g : component)
+                error = std::max(error, std::abs(g - A[c / 3][c % 3]));
+            }
         }
     EXPECT_LT(dealii::Utilities::MPI::max(error, MPI_COMM_WORLD), 1e-9);
   }

@@ -101,12 +101,12 @@ namespace
 
   /// The owned values of u after @p n_steps from the mode.
   std::vector<double>
-  diffuse(const MonodomainParameters                  &parameters,
-          const std::vector<unsigned>                 &n_cells,
-          const CosineMode                            &mode,
-          const unsigned                               n_steps,
-          const MonodomainSolver::DeformationGradient &F = {},
-          const bool all_in_fast_layer                   = false)
+  diffuse(const MonodomainParameters  &parameters,
+          const std::vector<unsigned> &n_cells,
+          const CosineMode            &mode,
+          const unsigned               n_steps,
+          const double                 stretch           = 1,
+          const bool                   all_in_fast_layer = false)
   {
     Triangulation triangulation(MPI_COMM_WORLD);
     make_box(triangulation, n_cells);
@@ -115,8 +115,19 @@ namespace
     if (all_in_fast_layer)
       fibers.phi_fast = 0; // phi_fast <= epsilon everywhere: theta_K = 1
     MonodomainSolver solver(parameters, fibers);
-    if (F)
-      solver.set_deformation(F);
+    // F = diag(stretch, 1, 1): G_00 = stretch - 1 at every node.
+    std::array<MonodomainSolver::Vector, 9> G;
+    if (stretch != 1)
+      {
+        DisplacementGradient pointers;
+        for (unsigned c = 0; c < 9; ++c)
+          {
+            G[c].reinit(fibers.phi);
+            G[c]        = c == 0 ? stretch - 1 : 0.0;
+            pointers[c] = &G[c];
+          }
+        solver.set_deformation(pointers);
+      }
     solver.set_potential(mode);
     for (unsigned n = 0; n < n_steps; ++n)
       solver.step();
@@ -193,7 +204,7 @@ TEST(MonodomainDiffusion, FastLayerCarriesTheFastConductivities)
   const std::vector<double> u_myocardium =
     diffuse(parameters, {16, 1, 1}, mode, n_steps);
   const std::vector<double> u_layer =
-    diffuse(parameters, {16, 1, 1}, mode, n_steps, {}, true);
+    diffuse(parameters, {16, 1, 1}, mode, n_steps, 1, true);
 
   // Assert: sigma_k = sigma_myo + theta (sigma_fast - sigma_myo), so the
   // mode decays 4 times faster in the layer.
@@ -233,17 +244,9 @@ TEST(MonodomainDiffusion, StretchSlowsDiffusionAsTheSquareOfTheStretch)
 {
   // Arrange: F = diag(a, 1, 1). Pulled back, J F^-1 D F^-T = sigma_l / a
   // e_x e_x + ... and the mass J M = a M: the x mode decays a^2 slower.
-  const double     tau = 0.01, end_time = 2, a = 1.5;
-  const CosineMode mode(1, 0);
-  const auto       n_steps = static_cast<unsigned>(end_time / tau);
-  const auto       stretch = [a](const dealii::FEValues<3> &,
-                           std::vector<dealii::Tensor<2, 3>> &F) {
-    for (auto &F_q : F)
-      {
-        F_q       = dealii::unit_symmetric_tensor<3>();
-        F_q[0][0] = a;
-      }
-  };
+  const double               tau = 0.01, end_time = 2, a = 1.5;
+  const CosineMode           mode(1, 0);
+  const auto                 n_steps    = static_cast<unsigned>(end_time / tau);
   const MonodomainParameters parameters = diffusion_parameters(tau);
 
   // Act.
@@ -252,7 +255,7 @@ TEST(MonodomainDiffusion, StretchSlowsDiffusionAsTheSquareOfTheStretch)
   const std::vector<double> u_rest =
     diffuse(parameters, {16, 1, 1}, mode, n_steps);
   const std::vector<double> u_stretched =
-    diffuse(parameters, {16, 1, 1}, mode, n_steps, stretch);
+    diffuse(parameters, {16, 1, 1}, mode, n_steps, a);
 
   // Assert: compare the decays at this rank's node of largest |u_0|.
   const double lambda = decay_rate(parameters, mode.k_x, 0);
