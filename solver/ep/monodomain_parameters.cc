@@ -280,6 +280,14 @@ namespace solver::ep
                       "1000",
                       Integer(1, 100000),
                       "[-] CG iterations allowed per time step");
+    prm.declare_entry("preconditioner",
+                      "jacobi",
+                      Selection("jacobi|amg"),
+                      "CG's preconditioner: 'jacobi' (the system is "
+                      "dominated by its mass term while tau sigma / (chi "
+                      "C_m h^2) << 1, as at every shipped resolution: "
+                      "fewer operations per step), 'amg' (Trilinos ML, "
+                      "robust when that ratio is large)");
     prm.declare_entry("protocol",
                       "paper five-site",
                       Selection("paper five-site|spheres"),
@@ -361,6 +369,9 @@ namespace solver::ep
     activation_threshold = prm.get_double("activation threshold");
     solver_tolerance     = prm.get_double("solver tolerance");
     max_iterations       = prm.get_integer("max iterations");
+    preconditioner       = prm.get("preconditioner") == "amg"
+                             ? Preconditioner::amg
+                             : Preconditioner::jacobi;
     protocol             = prm.get("protocol") == "spheres" ? Protocol::spheres
                                                             : Protocol::paper_five_site;
 

@@ -121,6 +121,12 @@ namespace solver::ep
     double   activation_threshold; ///< [mV]
     double   solver_tolerance;     ///< CG relative residual [-]
     unsigned max_iterations;       ///< CG iteration limit [-]
+    /// CG's preconditioner (docs/electrophysiology.md).
+    enum class Preconditioner
+    {
+      jacobi,
+      amg
+    } preconditioner = Preconditioner::jacobi;
 
     Protocol              protocol;
     FiveSiteProtocol      five_site;

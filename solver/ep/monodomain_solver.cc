@@ -407,11 +407,20 @@ namespace solver::ep
                          system_matrix_);
     matrices_assembled_ = true;
     system_alpha_       = alpha;
+    jacobi_stale_       = true;
   }
 
   void
   MonodomainSolver::update_preconditioner(const double alpha)
   {
+    if (parameters_.preconditioner ==
+        MonodomainParameters::Preconditioner::jacobi)
+      {
+        if (jacobi_stale_)
+          jacobi_.initialize(system_matrix_);
+        jacobi_stale_ = false;
+        return;
+      }
     if (alpha != preconditioner_alpha_ || rebuild_preconditioner_)
       {
         preconditioner_.initialize(system_matrix_,
@@ -467,7 +476,11 @@ namespace solver::ep
     dealii::SolverControl    control(parameters_.max_iterations,
                                   parameters_.solver_tolerance * rhs_norm);
     dealii::SolverCG<Vector> cg(control);
-    cg.solve(system_matrix_, work_, rhs_, preconditioner_);
+    if (parameters_.preconditioner ==
+        MonodomainParameters::Preconditioner::jacobi)
+      cg.solve(system_matrix_, work_, rhs_, jacobi_);
+    else
+      cg.solve(system_matrix_, work_, rhs_, preconditioner_);
 
     previous_potential_.swap(potential_);
     potential_.swap(work_);

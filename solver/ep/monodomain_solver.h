@@ -1,6 +1,6 @@
 // The monodomain equation with the TTP06 cell (paper Sec. 2.2.1, eq. (EP1),
-// Sec. 3.1): Q1 on a distributed hexahedral mesh, IMEX BDF2, CG with AMG
-// (Trilinos), MPI-parallel. Needs the fiber field of solver/fibers.
+// Sec. 3.1): Q1 on a distributed hexahedral mesh, IMEX BDF2, CG with Jacobi
+// or AMG (Trilinos), MPI-parallel. Needs the fiber field of solver/fibers.
 #pragma once
 
 #include "solver/ep/diffusion_assembler.h"
@@ -66,7 +66,8 @@ namespace solver::ep
    * Ionic current interpolation at nodes: one TTP06 cell per locally owned
    * dof; the nodal currents are interpolated by the Q1 basis and integrated
    * with the consistent mass (the same M_J as the time derivative). The
-   * matrix and its AMG preconditioner are built once (once more after the
+   * matrix and its preconditioner (parameters.preconditioner: Jacobi,
+   * renewed with the matrix, or AMG) are built once (once more after the
    * single BDF1 start step, and again after set_deformation(); the assembly
    * is DiffusionAssembler's).
    *
@@ -218,7 +219,8 @@ namespace solver::ep
     void
     load(io::BinaryReader &reader);
 
-    /// The next step sets up a new AMG. A checkpoint calls it, so that a
+    /// The next step sets up a new AMG (Jacobi is renewed with every
+    /// assembly anyway). A checkpoint calls it, so that a
     /// resumed run and the uninterrupted one use the same preconditioners.
     void
     renew_preconditioner()
@@ -236,7 +238,8 @@ namespace solver::ep
     void
     assemble_matrices(double alpha);
 
-    /// A new AMG when alpha changed or renew_preconditioner() asked.
+    /// Jacobi: renewed after every assembly. AMG: a new one when alpha
+    /// changed or renew_preconditioner() asked.
     void
     update_preconditioner(double alpha);
 
@@ -259,9 +262,11 @@ namespace solver::ep
     std::unique_ptr<DiffusionAssembler>    assembler_;
     dealii::TrilinosWrappers::SparseMatrix mass_matrix_; ///< M_J
     /// K + (alpha/tau) M_J, assembled together with M_J.
-    dealii::TrilinosWrappers::SparseMatrix    system_matrix_;
-    dealii::TrilinosWrappers::PreconditionAMG preconditioner_;
-    double system_alpha_; ///< alpha of system_matrix_, 0: not built
+    dealii::TrilinosWrappers::SparseMatrix       system_matrix_;
+    dealii::TrilinosWrappers::PreconditionAMG    preconditioner_;
+    dealii::TrilinosWrappers::PreconditionJacobi jacobi_;
+    bool   jacobi_stale_ = true; ///< system_matrix_ changed since jacobi_
+    double system_alpha_;        ///< alpha of system_matrix_, 0: not built
     /// A later deformation keeps the AMG while CG needs at most 1.5 times
     /// (plus 2) its iterations right after the set-up.
     numerics::PreconditionerReuse cg_reuse_{1.5, 2};

@@ -162,6 +162,23 @@ namespace
   }
 } // namespace
 
+TEST(MonodomainDiffusion, JacobiAndAmgGiveTheSameSolutionWithinTheTolerance)
+{
+  // Arrange: the cosine mode with a time step 10 times the Niederer one.
+  MonodomainParameters jacobi = diffusion_parameters(0.5);
+  jacobi.solver_tolerance     = 1e-10;
+  MonodomainParameters amg    = jacobi;
+  amg.preconditioner          = MonodomainParameters::Preconditioner::amg;
+  const CosineMode mode(1, 2);
+
+  // Act.
+  const std::vector<double> u_jacobi = diffuse(jacobi, {16, 2, 16}, mode, 4);
+  const std::vector<double> u_amg    = diffuse(amg, {16, 2, 16}, mode, 4);
+
+  // Assert: |u| <= 1, so a difference of about the tolerance.
+  EXPECT_LT(max_difference(u_jacobi, u_amg), 1e-8);
+}
+
 TEST(MonodomainDiffusion, CosineModeDecaysAtTheAnalyticRate)
 {
   // Arrange: u_0 = cos(pi x / L) cos(2 pi z / L) on a 16 x 2 x 16 mesh.
