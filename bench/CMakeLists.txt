@@ -6,6 +6,12 @@ heartloop_setup_dealii_target(heartloop_benchmarks)
 target_link_libraries(heartloop_benchmarks heartloop_circulation heartloop_render
                       benchmark::benchmark_main)
 
+# Memory bandwidth (STREAM copy and triad), the limit of memory-bound kernels:
+# ./build/bench/stream_benchmark
+add_executable(stream_benchmark stream_benchmark.cc)
+heartloop_setup_plain_target(stream_benchmark)
+target_link_libraries(stream_benchmark benchmark::benchmark_main)
+
 # The TTP06 ionic kernels, free of deal.II:
 # ./build/bench/heartloop_ionic_benchmarks
 add_executable(heartloop_ionic_benchmarks ionic_benchmark.cc)
