@@ -18,7 +18,6 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
@@ -35,10 +34,6 @@ namespace solver::ep
 
   namespace
   {
-    /// The 2-point Gauss rule integrates the Q1 mass and stiffness exactly
-    /// on parallelepipeds with constant coefficients.
-    constexpr unsigned n_quadrature_points_1d = 2;
-
     /**
      * sigma / (chi C_m) in m^2/ms for sigma [mS/cm], chi [1/cm] and
      * C_m [uF/cm^2]: sigma 1e-1 S/m, chi 1e2 1/m, C_m 1e-2 F/m^2 give
