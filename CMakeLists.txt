@@ -114,9 +114,9 @@ heartloop_setup_dealii_target(heartloop_core)
 target_link_libraries(heartloop_core heartloop_io nlohmann_json::nlohmann_json)
 
 # Shared numerics: Newton's method, AMG set-ups, preconditioner reuse, load
-# continuation, Anderson acceleration.
+# continuation, Anderson acceleration, the cells' scatter into the system.
 add_library(heartloop_numerics STATIC solver/numerics/amg.cc solver/numerics/anderson_acceleration.cc
-            solver/numerics/newton_solver.cc)
+            solver/numerics/cell_scatter.cc solver/numerics/newton_solver.cc)
 heartloop_setup_dealii_target(heartloop_numerics)
 
 add_library(heartloop_circulation STATIC
@@ -184,18 +184,22 @@ add_library(heartloop_mechanics_material STATIC
 heartloop_setup_dealii_target(heartloop_mechanics_material)
 target_link_libraries(heartloop_mechanics_material heartloop_core)
 set_source_files_properties(solver/mechanics/guccione_material.cc solver/mechanics/active_stress.cc
-  PROPERTIES COMPILE_OPTIONS "-O3")
+  PROPERTIES COMPILE_OPTIONS "-O3;-march=native")
 
 # The tissue mechanics solver (paper Sec. 2.2.3, eq. (8), Appendix B).
 add_library(heartloop_mechanics STATIC
   solver/mechanics/mechanics_parameters.cc
   solver/mechanics/mechanics_solver.cc
   solver/mechanics/mechanics_assembly.cc
+  solver/mechanics/cell_tangent.cc
   solver/mechanics/mechanics_output.cc
   solver/mechanics/mechanics_checkpoint.cc
   solver/mechanics/nodal_fields.cc)
 heartloop_setup_dealii_target(heartloop_mechanics)
 target_link_libraries(heartloop_mechanics heartloop_mechanics_material heartloop_numerics heartloop_fibers heartloop_core)
+# The cell tangent's node-block loops are what the vector units run.
+set_source_files_properties(solver/mechanics/cell_tangent.cc PROPERTIES
+  COMPILE_OPTIONS "-O3;-march=native")
 
 # Shape and stress biomarkers of the deformed wall (paper Sec. 4.2-4.3).
 add_library(heartloop_wall_analysis STATIC solver/analysis/wall_motion.cc)

@@ -37,6 +37,14 @@ heartloop_unit_test(circulation_tests DEALII ON
 heartloop_unit_test(numerics_tests DEALII ON
   SOURCES numerics/newton_solver_test.cc numerics/anderson_acceleration_test.cc
   LIBRARIES heartloop_numerics)
+heartloop_unit_test(cell_scatter_tests MPI
+  SOURCES numerics/cell_scatter_test.cc
+  LIBRARIES heartloop_numerics)
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+add_test(NAME cell_scatter.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:cell_scatter_tests>)
+set_tests_properties(cell_scatter.two_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 heartloop_unit_test(core_tests DEALII ON
   SOURCES core/scene_test.cc core/progress_reporter_test.cc core/binary_archive_test.cc
@@ -60,6 +68,9 @@ heartloop_unit_test(ep_tests
 heartloop_unit_test(mechanics_material_tests DEALII ON
   SOURCES mechanics/material_test.cc
   LIBRARIES heartloop_mechanics_material)
+heartloop_unit_test(cell_tangent_tests DEALII ON
+  SOURCES mechanics/cell_tangent_test.cc
+  LIBRARIES heartloop_mechanics)
 
 heartloop_unit_test(activation_tests DEALII ON
   SOURCES activation/activation_test.cc

@@ -97,15 +97,21 @@ namespace solver::coupling
     unsigned
     solve_for_direction(NewtonReport &report) override
     {
-      // The three solves share the preconditioner of the first.
+      // The three solves share the preconditioner of the first. The
+      // responses w_k = K^{-1} P_k of a later iteration start from the last
+      // iteration's (K and P_k change little within a step); the first
+      // iteration of a step starts from zero, so that a run resumed from a
+      // checkpoint repeats the uninterrupted one exactly.
       Vector rhs(mechanics_.residual());
       rhs *= -1;
       unsigned n_linear = mechanics_.solve_tangent(rhs, increment_, report);
-      std::array<Vector, 2> w;
+      std::array<Vector, 2> &w = responses_;
       for (unsigned k = 0; k < 2; ++k)
         if (problem_.cavities_[k])
-          n_linear +=
-            mechanics_.solve_tangent(mechanics_.pressure_load(k), w[k], report);
+          n_linear += mechanics_.solve_tangent(mechanics_.pressure_load(k),
+                                               w[k],
+                                               report,
+                                               /*from_guess=*/true);
 
       // The Schur complement: sum_k (g_j . w_k) dp_k = g_j . v + V_j -
       // target_j.
@@ -272,9 +278,11 @@ namespace solver::coupling
     Vector                      iterate_; ///< ghosted
     Vector                      current_, candidate_, increment_;
     std::array<Vector, 2>       gradients_; ///< dV3D_k/dd at the iterate
-    std::array<double, 2>       volume_residual_{{0, 0}};
-    std::array<double, 2>       pressure_increment_{{0, 0}};
-    bool                        small_increment_ = false;
+    /// w_k = K^{-1} P_k of the last iteration (empty before the first).
+    std::array<Vector, 2> responses_;
+    std::array<double, 2> volume_residual_{{0, 0}};
+    std::array<double, 2> pressure_increment_{{0, 0}};
+    bool                  small_increment_ = false;
   };
 
   std::pair<VolumeConstrainedMechanics::Vector, std::array<double, 2>>

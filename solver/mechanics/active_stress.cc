@@ -32,6 +32,12 @@ namespace solver::mechanics
     // D_lj = sum_x T_a n_x / lambda_x x_l x_j, the coefficient of delta_ik.
     double        D[3][3] = {};
     double *const out     = A.begin_raw();
+    // The rank-one terms, in rows padded to 16 (two full vector registers:
+    // a row of 9 does not vectorize), added to A at the end.
+    constexpr unsigned int width       = 16;
+    alignas(64) double     v[3][width] = {};
+    double                 rank_one[3];
+    unsigned int           n_rank_one = 0;
     for (unsigned int x = 0; x < n_directions; ++x)
       {
         if (proportions[x] == 0)
@@ -51,17 +57,11 @@ namespace solver::mechanics
             const double inverse_lambda = 1. / std::sqrt(lambda_squared);
             scale *= inverse_lambda;
             // -T_a n_x / lambda^3 (g (x) x0) (x) (g (x) x0).
-            const double rank_one = -scale * inverse_lambda * inverse_lambda;
-            double       v[9];
+            rank_one[n_rank_one] = -scale * inverse_lambda * inverse_lambda;
             for (unsigned int i = 0; i < 3; ++i)
               for (unsigned int j = 0; j < 3; ++j)
-                v[3 * i + j] = g[i] * x0[j];
-            for (unsigned int I = 0; I < 9; ++I)
-              {
-                const double cv = rank_one * v[I];
-                for (unsigned int K = 0; K < 9; ++K)
-                  out[9 * I + K] += cv * v[K];
-              }
+                v[n_rank_one][3 * i + j] = g[i] * x0[j];
+            ++n_rank_one;
           }
         for (unsigned int i = 0; i < 3; ++i)
           for (unsigned int j = 0; j < 3; ++j)
@@ -70,6 +70,16 @@ namespace solver::mechanics
               D[i][j] += scale * x0[i] * x0[j];
             }
       }
+    for (unsigned int t = 0; t < n_rank_one; ++t)
+      for (unsigned int I = 0; I < 9; ++I)
+        {
+          const double       cv = rank_one[t] * v[t][I];
+          alignas(64) double row[width];
+          for (unsigned int K = 0; K < width; ++K)
+            row[K] = cv * v[t][K];
+          for (unsigned int K = 0; K < 9; ++K)
+            out[9 * I + K] += row[K];
+        }
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
         for (unsigned int l = 0; l < 3; ++l)

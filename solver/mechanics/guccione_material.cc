@@ -245,21 +245,30 @@ namespace solver::mechanics
         v[r][3 * i + j] = point.cofactor[i][j];
 
     // A[i][j][k][l] is entry (3i+j, 3k+l) of a row-major 9x9 matrix,
-    // accumulated as rank-one updates (contiguous inner loops vectorize).
-    double *const out = A.begin_raw();
+    // accumulated as rank-one updates in rows padded to 16 (two full vector
+    // registers: a row of 9 does not vectorize).
+    constexpr unsigned int width                  = 16;
+    alignas(64) double     padded[n_terms][width] = {};
+    for (unsigned int t = 0; t < n_terms; ++t)
+      for (unsigned int K = 0; K < 9; ++K)
+        padded[t][K] = v[t][K];
+    alignas(64) double rows[9][width];
     for (unsigned int I = 0; I < 9; ++I)
       {
         const double cv = c[0] * v[0][I];
-        for (unsigned int K = 0; K < 9; ++K)
-          out[9 * I + K] = cv * v[0][K];
+        for (unsigned int K = 0; K < width; ++K)
+          rows[I][K] = cv * padded[0][K];
+        for (unsigned int t = 1; t < n_terms; ++t)
+          {
+            const double cv_t = c[t] * v[t][I];
+            for (unsigned int K = 0; K < width; ++K)
+              rows[I][K] += cv_t * padded[t][K];
+          }
       }
-    for (unsigned int t = 1; t < n_terms; ++t)
-      for (unsigned int I = 0; I < 9; ++I)
-        {
-          const double cv = c[t] * v[t][I];
-          for (unsigned int K = 0; K < 9; ++K)
-            out[9 * I + K] += cv * v[t][K];
-        }
+    double *const out = A.begin_raw();
+    for (unsigned int I = 0; I < 9; ++I)
+      for (unsigned int K = 0; K < 9; ++K)
+        out[9 * I + K] = rows[I][K];
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
         for (unsigned int k = 0; k < 3; ++k)

@@ -12,6 +12,7 @@
 //   dc[grad phi_j] = J ( (G_{c_j} . g_j) G N - (G N)_{c_j} G g_j ),
 // G = F^{-T}, G_{c_j} its row c_j.
 #include "solver/mechanics/cell_kinematics.h"
+#include "solver/mechanics/cell_tangent.h"
 #include "solver/mechanics/mechanics_solver.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -101,11 +102,12 @@ namespace solver::mechanics
         , local_older(n_dofs)
         , g(n_dofs)
         , dc(n_dofs)
+        , tangent(fe)
+        , gradients(3 * tangent.n_nodes())
+        , values(tangent.n_nodes())
     {
       for (unsigned i = 0; i < n_dofs; ++i)
         component[i] = fe.system_to_component_index(i).first;
-      for (auto &v : h)
-        v.resize(n_dofs);
     }
 
     const dealii::QGauss<3> quadrature;
@@ -116,9 +118,11 @@ namespace solver::mechanics
     std::vector<unsigned>   component; ///< c_i of each shape function
     /// d^{n+1} (the iterate), d^n, d^{n-1} on the cell.
     std::vector<double>       local_u, local_old, local_older;
-    std::vector<Tensor<1, 3>> g;  ///< g_i at the current point
-    std::vector<Tensor<1, 3>> dc; ///< dc[grad phi_j] at a face point
-    std::array<std::vector<Tensor<1, 3>>, 3> h; ///< A[a][.][c_j][.] g_j
+    std::vector<Tensor<1, 3>> g;         ///< g_i at the current point
+    std::vector<Tensor<1, 3>> dc;        ///< dc[grad phi_j] at a face point
+    CellTangent               tangent;   ///< the volume terms' tangent
+    std::vector<double>       gradients; ///< grad N_I, component-major
+    std::vector<double>       values;    ///< N_I
   };
 
   /// What one cell adds to the global system (step-44's PerTaskData).
@@ -341,7 +345,7 @@ namespace solver::mechanics
                     q, (*weights)[q], *face, data, scratch, contribution);
               }
           }
-        copy_local_to_global(contribution, flags, factors);
+        copy_local_to_global(cell, contribution, flags, factors);
       }
 
     residual_.compress(dealii::VectorOperation::add);
@@ -361,21 +365,31 @@ namespace solver::mechanics
                                          CellScratch        &scratch,
                                          CellContribution   &contribution) const
   {
-    const dealii::FEValues<3>   &fe_values  = scratch.fe_values;
-    const std::vector<unsigned> &component  = scratch.component;
-    const unsigned               n_dofs     = scratch.n_dofs;
-    auto                        &g          = scratch.g;
-    auto                        &h          = scratch.h;
-    bool                         admissible = true;
+    const dealii::FEValues<3> &fe_values  = scratch.fe_values;
+    CellTangent               &tangent    = scratch.tangent;
+    const unsigned             n          = tangent.n_nodes();
+    double *const              gradients  = scratch.gradients.data();
+    double *const              values     = scratch.values.data();
+    bool                       admissible = true;
+    tangent.reset();
     for (unsigned q = 0; q < scratch.quadrature.size(); ++q)
       {
         const unsigned index = quadrature_index(cell, q);
         const double   dx    = fe_values.JxW(q);
-        for (unsigned i = 0; i < n_dofs; ++i)
-          g[i] = fe_values.shape_grad_component(i, q, component[i]);
+        // grad N_I, component-major, and F = I + sum_I d_I (x) grad N_I.
+        for (unsigned I = 0; I < n; ++I)
+          {
+            const Tensor<1, 3> &grad =
+              fe_values.shape_grad(tangent.dof(I, 0), q);
+            for (unsigned m = 0; m < 3; ++m)
+              gradients[m * n + I] = grad[m];
+          }
         Tensor<2, 3> F = dealii::unit_symmetric_tensor<3>();
-        for (unsigned i = 0; i < n_dofs; ++i)
-          F[component[i]] += scratch.local_u[i] * g[i];
+        for (unsigned a = 0; a < 3; ++a)
+          for (unsigned m = 0; m < 3; ++m)
+            for (unsigned I = 0; I < n; ++I)
+              F[a][m] +=
+                scratch.local_u[tangent.dof(I, a)] * gradients[m * n + I];
         if (!(dealii::determinant(F) > 0))
           {
             admissible = false;
@@ -391,59 +405,45 @@ namespace solver::mechanics
             material_.first_piola_and_tangent(F, frames_[index], P, A);
             active_stress_.first_piola_and_tangent(
               F, frames_[index], active_tension_[index], P, A);
+            tangent.add_stress(A, gradients, dx);
           }
         else
           P = material_.first_piola(F, frames_[index]) +
               active_stress_.first_piola(F,
                                          frames_[index],
                                          active_tension_[index]);
-        for (unsigned i = 0; i < n_dofs; ++i)
-          contribution.residual(i) += (P[component[i]] * g[i]) * dx;
-        if (data.flags.tangent)
-          {
-            // A[a][.][b][.] as 3x3 blocks for the component pairs.
-            Tensor<2, 3> block[3][3];
-            for (unsigned a = 0; a < 3; ++a)
-              for (unsigned b = 0; b < 3; ++b)
-                for (unsigned J = 0; J < 3; ++J)
-                  for (unsigned L = 0; L < 3; ++L)
-                    block[a][b][J][L] = A[a][J][b][L];
-            // h[a][j] = A[a][.][c_j][.] g_j, then K_ij = g_i . h[c_i][j].
-            for (unsigned j = 0; j < n_dofs; ++j)
-              for (unsigned a = 0; a < 3; ++a)
-                h[a][j] = block[a][component[j]] * g[j];
-            for (unsigned i = 0; i < n_dofs; ++i)
-              {
-                const Tensor<1, 3> gi = g[i] * dx;
-                const auto        &hi = h[component[i]];
-                for (unsigned j = 0; j < n_dofs; ++j)
-                  contribution.matrix(i, j) += gi * hi[j];
-              }
-          }
+        for (unsigned I = 0; I < n; ++I)
+          for (unsigned a = 0; a < 3; ++a)
+            contribution.residual(tangent.dof(I, a)) +=
+              (P[a][0] * gradients[I] + P[a][1] * gradients[n + I] +
+               P[a][2] * gradients[2 * n + I]) *
+              dx;
 
         // Inertia rho_s/dt^2 M (d^{n+1} - 2 d^n + d^{n-1}) of eq. (8).
         if (!data.flags.dynamic)
           continue;
+        for (unsigned I = 0; I < n; ++I)
+          values[I] = fe_values.shape_value(tangent.dof(I, 0), q);
         Tensor<1, 3> acceleration;
-        for (unsigned i = 0; i < n_dofs; ++i)
-          acceleration[component[i]] +=
-            (scratch.local_u[i] - 2 * scratch.local_old[i] +
-             scratch.local_older[i]) *
-            fe_values.shape_value_component(i, q, component[i]);
-        for (unsigned i = 0; i < n_dofs; ++i)
-          {
-            const double Ni =
-              fe_values.shape_value_component(i, q, component[i]);
-            contribution.residual(i) +=
-              data.mass_coefficient * acceleration[component[i]] * Ni * dx;
-            if (data.flags.tangent)
-              for (unsigned j = 0; j < n_dofs; ++j)
-                if (component[j] == component[i])
-                  contribution.matrix(i, j) +=
-                    data.mass_coefficient * Ni *
-                    fe_values.shape_value_component(j, q, component[j]) * dx;
-          }
+        for (unsigned a = 0; a < 3; ++a)
+          for (unsigned I = 0; I < n; ++I)
+            {
+              const unsigned i = tangent.dof(I, a);
+              acceleration[a] +=
+                (scratch.local_u[i] - 2 * scratch.local_old[i] +
+                 scratch.local_older[i]) *
+                values[I];
+            }
+        const double c = data.mass_coefficient * dx;
+        for (unsigned I = 0; I < n; ++I)
+          for (unsigned a = 0; a < 3; ++a)
+            contribution.residual(tangent.dof(I, a)) +=
+              c * acceleration[a] * values[I];
+        if (data.flags.tangent)
+          tangent.add_mass(values, c);
       }
+    if (data.flags.tangent)
+      tangent.add_to(contribution.matrix);
     return admissible;
   }
 
@@ -621,33 +621,36 @@ namespace solver::mechanics
   }
 
   void
-  MechanicsSolver::copy_local_to_global(const CellContribution &contribution,
+  MechanicsSolver::copy_local_to_global(const CellIterator     &cell,
+                                        const CellContribution &contribution,
                                         const AssemblyFlags     flags,
                                         LowRankFactors         &factors)
   {
     const auto &dofs = contribution.dof_indices;
     if (flags.tangent)
-      constraints_.distribute_local_to_global(
-        contribution.matrix, contribution.residual, dofs, tangent_, residual_);
+      scatter_->add(cell,
+                    contribution.matrix,
+                    contribution.residual,
+                    dofs,
+                    tangent_,
+                    residual_);
     else
-      constraints_.distribute_local_to_global(contribution.residual,
-                                              dofs,
-                                              residual_);
+      scatter_->add(cell, contribution.residual, dofs, residual_);
     if (contribution.has_load)
       for (unsigned k = 0; k < 2; ++k)
-        constraints_.distribute_local_to_global(contribution.load[k],
-                                                dofs,
-                                                pressure_loads_[k]);
+        scatter_->add(cell, contribution.load[k], dofs, pressure_loads_[k]);
     if (contribution.has_low_rank)
       for (unsigned k = 0; k < 2; ++k)
         for (unsigned r = 0; r < 4; ++r)
           {
-            constraints_.distribute_local_to_global(contribution.left[k][r],
-                                                    dofs,
-                                                    factors.left[k][r]);
-            constraints_.distribute_local_to_global(contribution.right[k][r],
-                                                    dofs,
-                                                    factors.right[k][r]);
+            scatter_->add(cell,
+                          contribution.left[k][r],
+                          dofs,
+                          factors.left[k][r]);
+            scatter_->add(cell,
+                          contribution.right[k][r],
+                          dofs,
+                          factors.right[k][r]);
           }
   }
 

@@ -166,6 +166,9 @@ namespace solver::mechanics
       dealii::Utilities::MPI::this_mpi_process(comm));
     pattern.compress();
     tangent_.reinit(pattern);
+    scatter_ = std::make_unique<numerics::CellScatter>(dof_handler_,
+                                                       constraints_,
+                                                       tangent_);
 
     residual_.reinit(owned, comm);
     displacement_.reinit(owned, locally_relevant_, comm);
@@ -374,7 +377,8 @@ namespace solver::mechanics
   unsigned
   MechanicsSolver::solve_tangent(const Vector &rhs,
                                  Vector       &increment,
-                                 NewtonReport &report)
+                                 NewtonReport &report,
+                                 const bool    from_guess)
   {
     dealii::Timer timer;
     const bool    direct  = parameters_.newton.direct_solver;
@@ -411,7 +415,8 @@ namespace solver::mechanics
     // iterations it needed right after the set-up.
     reuse_preconditioner_ = true;
 
-    increment.reinit(residual_);
+    if (!from_guess || increment.size() != residual_.size())
+      increment.reinit(residual_);
     // A kept preconditioner gets 2x its fresh count (+10) before it is
     // renewed: without this cap a stale LU lets GMRES grind to the full
     // max_linear_iterations before the retry below.
@@ -445,7 +450,7 @@ namespace solver::mechanics
           throw;
         // A preconditioner kept from an older tangent: once more, fresh.
         reuse_preconditioner_ = false;
-        return solve_tangent(rhs, increment, report);
+        return solve_tangent(rhs, increment, report, from_guess);
       }
     catch (...)
       {

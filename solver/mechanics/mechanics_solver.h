@@ -9,6 +9,7 @@
 #include "solver/mechanics/guccione_material.h"
 #include "solver/mechanics/material_frame.h"
 #include "solver/mechanics/mechanics_parameters.h"
+#include "solver/numerics/cell_scatter.h"
 #include "solver/numerics/newton_report.h"
 #include "solver/numerics/preconditioner_reuse.h"
 
@@ -238,10 +239,15 @@ namespace solver::mechanics
 
     /// Solves K x = @p rhs with the last assembled tangent (GMRES and the
     /// preconditioner, rebuilt when it no longer works); returns the GMRES
-    /// iterations and adds the set-up and solve times to @p report.
+    /// iterations and adds the set-up and solve times to @p report. GMRES
+    /// starts from zero, or with @p from_guess from @p solution as given
+    /// (the tolerance stays relative to |rhs|).
     /// @throws dealii::SolverControl::NoConvergence
     unsigned
-    solve_tangent(const Vector &rhs, Vector &solution, NewtonReport &report);
+    solve_tangent(const Vector &rhs,
+                  Vector       &solution,
+                  NewtonReport &report,
+                  bool          from_guess = false);
 
     /// Ends the step at @p u (ghosted): d^{n-1} = d^n, d^n = u, t += dt.
     void
@@ -423,7 +429,8 @@ namespace solver::mechanics
                            CellContribution     &contribution) const;
 
     void
-    copy_local_to_global(const CellContribution &contribution,
+    copy_local_to_global(const CellIterator     &cell,
+                         const CellContribution &contribution,
                          AssemblyFlags           flags,
                          LowRankFactors         &factors);
 
@@ -451,6 +458,8 @@ namespace solver::mechanics
     dealii::IndexSet                       locally_relevant_;
     dealii::AffineConstraints<double>      constraints_;
     dealii::TrilinosWrappers::SparseMatrix tangent_;
+    /// Adds the cells' contributions to tangent_ and the vectors.
+    std::unique_ptr<numerics::CellScatter> scatter_;
     Vector                                 residual_;
     Vector                                 displacement_;       ///< d^n
     Vector                                 old_displacement_;   ///< d^{n-1}

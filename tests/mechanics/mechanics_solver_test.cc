@@ -4,15 +4,19 @@
 // pressure and base tractions, the restoring sign of the pericardial
 // springs, a uniform-stretch patch test, zero residual
 // for a rigid rotation, and a clamped block under pressure that converges
-// quadratically. Runs on 1 and 2 ranks.
+// quadratically; the fast volume assembly (CellTangent, CellScatter) against
+// a reference assembly with deal.II tensors. Runs on 1 and 2 ranks.
 #include "solver/mechanics/mechanics_solver.h"
 
 #include "tests/support/mechanics_box.h"
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/distributed/tria.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <gtest/gtest.h>
@@ -96,6 +100,140 @@ namespace
                            TangentTest,
                            ::testing::Combine(::testing::Values(1u, 2u),
                                               ::testing::Bool()));
+
+  /// K u of the stress and inertia terms of eq. (8), assembled as the
+  /// solver did before CellTangent: every entry g_i . A[c_i][.][c_j][.] g_j
+  /// with deal.II tensors, into SparseMatrix::add-free dof vectors.
+  MechanicsSolver::Vector
+  reference_volume_tangent_times(MechanicsSolver               &solver,
+                                 const MechanicsSolver::Vector &u,
+                                 const MechanicsSolver::Vector &direction,
+                                 const double mass_coefficient)
+  {
+    const MechanicsParameters &p = solver.parameters();
+    const GuccioneMaterial     material(p.material);
+    const ActiveStress         active(p.active_stress);
+    const auto                &fe = solver.dof_handler().get_fe();
+    const dealii::QGauss<3>    quadrature(p.degree + 1);
+    dealii::FEValues<3>        fe_values(solver.mapping(),
+                                  fe,
+                                  quadrature,
+                                  dealii::update_values |
+                                    dealii::update_gradients |
+                                    dealii::update_JxW_values |
+                                    dealii::update_quadrature_points);
+    const unsigned             n = fe.n_dofs_per_cell();
+    MechanicsSolver::Vector    ghosted_direction(solver.displacement());
+    ghosted_direction = direction;
+    MechanicsSolver::Vector result(direction);
+    result = 0;
+    std::vector<dealii::types::global_dof_index> dofs(n);
+    std::vector<double>                          local_u(n), local_direction(n);
+    dealii::FullMatrix<double>                   K(n, n);
+    dealii::Vector<double>                       Kd(n);
+    for (const auto &cell : solver.dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell->get_dof_indices(dofs);
+          cell->get_dof_values(u, local_u.begin(), local_u.end());
+          cell->get_dof_values(ghosted_direction,
+                               local_direction.begin(),
+                               local_direction.end());
+          K = 0;
+          for (unsigned q = 0; q < quadrature.size(); ++q)
+            {
+              Tensor<2, 3> F = dealii::unit_symmetric_tensor<3>();
+              for (unsigned i = 0; i < n; ++i)
+                {
+                  const unsigned c = fe.system_to_component_index(i).first;
+                  F[c] += local_u[i] * fe_values.shape_grad_component(i, q, c);
+                }
+              const MaterialFrame frame =
+                tilted_frame(fe_values.quadrature_point(q));
+              const double T =
+                solver.active_tension()[solver.quadrature_index(cell, q)];
+              Tensor<2, 3> P;
+              Tensor<4, 3> A;
+              material.first_piola_and_tangent(F, frame, P, A);
+              active.first_piola_and_tangent(F, frame, T, P, A);
+              const double dx = fe_values.JxW(q);
+              for (unsigned i = 0; i < n; ++i)
+                for (unsigned j = 0; j < n; ++j)
+                  {
+                    const unsigned ci = fe.system_to_component_index(i).first;
+                    const unsigned cj = fe.system_to_component_index(j).first;
+                    const Tensor<1, 3> gi =
+                      fe_values.shape_grad_component(i, q, ci);
+                    const Tensor<1, 3> gj =
+                      fe_values.shape_grad_component(j, q, cj);
+                    double entry = 0;
+                    for (unsigned J = 0; J < 3; ++J)
+                      for (unsigned L = 0; L < 3; ++L)
+                        entry += gi[J] * A[ci][J][cj][L] * gj[L];
+                    if (ci == cj)
+                      entry += mass_coefficient *
+                               fe_values.shape_value_component(i, q, ci) *
+                               fe_values.shape_value_component(j, q, cj);
+                    K(i, j) += entry * dx;
+                  }
+            }
+          dealii::Vector<double> d(local_direction.begin(),
+                                   local_direction.end());
+          K.vmult(Kd, d);
+          result.add(dofs, Kd);
+        }
+    result.compress(dealii::VectorOperation::add);
+    return result;
+  }
+
+  class FastVolumeAssemblyTest : public ::testing::TestWithParam<unsigned>
+  {
+  };
+
+  TEST_P(FastVolumeAssemblyTest, EqualsTheReferenceAssemblyToRoundOff)
+  {
+    // No boundary terms: the tangent is the stress and inertia terms alone.
+    const unsigned                                  degree = GetParam();
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 3, true);
+    MechanicsParameters p = test_parameters(degree);
+    p.quasi_static        = false;
+    MechanicsSolver solver(p, tria, {});
+    solver.set_material_frames(tilted_frame);
+    for (const auto &cell : solver.dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (unsigned q = 0; q < std::pow(degree + 1, 3); ++q)
+          solver.active_tension()[solver.quadrature_index(cell, q)] =
+            3e4 + 1e3 * q + 10 * cell->active_cell_index();
+    const double time_step = 1e-3;
+    solver.begin_step(time_step);
+    const MechanicsSolver::Vector u = interpolate(solver, WavyDisplacement());
+    const MechanicsSolver::Vector direction =
+      interpolate_owned(solver, CosineField());
+    for (const bool dynamic : {false, true})
+      {
+        MechanicsSolver::Vector difference =
+          solver.tangent_times(u, direction, dynamic);
+        const MechanicsSolver::Vector reference =
+          reference_volume_tangent_times(solver,
+                                         u,
+                                         direction,
+                                         dynamic
+                                           ? p.density / (time_step * time_step)
+                                           : 0.0);
+        difference.add(-1, reference);
+        const double error = difference.linfty_norm() / reference.linfty_norm();
+        RecordProperty(dynamic ? "error_dynamic" : "error_static",
+                       ::testing::PrintToString(error));
+        EXPECT_LT(error, 1e-13)
+          << "degree " << degree << " dynamic " << dynamic;
+      }
+  }
+
+  INSTANTIATE_TEST_SUITE_P(Degrees,
+                           FastVolumeAssemblyTest,
+                           ::testing::Values(1u, 2u));
 
   TEST(MechanicsSolver, FrozenBaseTangentMissesOnlyTheGlobalPart)
   {
