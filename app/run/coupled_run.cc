@@ -502,6 +502,8 @@ namespace app
     report["substeps"]    = coupling.substeps;
     report["wall_time_s"] = {{"total", progress_.wall_s()},
                              {"electrophysiology", split.electrophysiology},
+                             {"of_which_deformation_recovery",
+                              model_->deformation_recovery_time()},
                              {"activation", split.activation},
                              {"mechanics", split.mechanics},
                              {"circulation", split.circulation},

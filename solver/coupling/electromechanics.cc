@@ -249,6 +249,7 @@ namespace solver::coupling
 
     // 5. Mechano-electric feedback for the next EP steps.
     update_deformation();
+    deformation_recovery_time_ += timer.wall_time();
     split_.electrophysiology += timer.wall_time();
     time_ += time_step_;
     return report;

@@ -174,6 +174,14 @@ namespace solver::coupling
     {
       return split_;
     }
+    /// Of time_split().electrophysiology: the recovery of grad d on the EP
+    /// nodes for the mechano-electric feedback [s], in this process (not
+    /// carried across a resume, unlike the split).
+    double
+    deformation_recovery_time() const
+    {
+      return deformation_recovery_time_;
+    }
 
   private:
     /// The communicator of the mechanics mesh (every 3D field's).
@@ -211,5 +219,6 @@ namespace solver::coupling
     circulation::CirculationState                       state_;
     std::vector<double>                                 calcium_, sl_;
     TimeSplit                                           split_;
+    double deformation_recovery_time_ = 0;
   };
 } // namespace solver::coupling

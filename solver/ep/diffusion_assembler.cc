@@ -11,6 +11,7 @@
 #include <Epetra_Map.h>
 #include <Epetra_MultiVector.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -65,6 +66,43 @@ namespace solver::ep
     }
 
     constexpr double gauss_weight = 0.125;
+
+    /// Cells assembled together (8 doubles: one AVX-512 register).
+    constexpr unsigned lanes = 8;
+    /// Entries of a symmetric 8 x 8 matrix's upper triangle.
+    constexpr unsigned n_upper = n_vertices * (n_vertices + 1) / 2;
+
+    /// Position of (i, j) in the upper triangle stored row by row.
+    constexpr unsigned
+    upper_index(const unsigned i, const unsigned j)
+    {
+      const unsigned r = i < j ? i : j, c = i < j ? j : i;
+      return r * n_vertices - r * (r - 1) / 2 + (c - r);
+    }
+
+    static_assert(upper_index(7, 7) == n_upper - 1 && upper_index(1, 0) == 1);
+
+    /// The cofactor matrices C = det(M) M^{-T} of the row-major 3x3
+    /// matrices @p M of a batch, and their determinants.
+    void
+    cofactor(const double (&M)[9][lanes],
+             double (&C)[9][lanes],
+             double (&det)[lanes])
+    {
+      for (unsigned l = 0; l < lanes; ++l)
+        {
+          C[0][l] = M[4][l] * M[8][l] - M[5][l] * M[7][l];
+          C[1][l] = M[5][l] * M[6][l] - M[3][l] * M[8][l];
+          C[2][l] = M[3][l] * M[7][l] - M[4][l] * M[6][l];
+          C[3][l] = M[2][l] * M[7][l] - M[1][l] * M[8][l];
+          C[4][l] = M[0][l] * M[8][l] - M[2][l] * M[6][l];
+          C[5][l] = M[1][l] * M[6][l] - M[0][l] * M[7][l];
+          C[6][l] = M[1][l] * M[5][l] - M[2][l] * M[4][l];
+          C[7][l] = M[2][l] * M[3][l] - M[0][l] * M[5][l];
+          C[8][l] = M[0][l] * M[4][l] - M[1][l] * M[3][l];
+          det[l]  = M[0][l] * C[0][l] + M[1][l] * C[1][l] + M[2][l] * C[2][l];
+        }
+    }
 
     /// Row @p row's values in @p matrix (owned rows, fill-completed).
     double *
@@ -208,102 +246,170 @@ namespace solver::ep
         system_rows[r] = row_values(system, r);
       }
 
+    // Cells in batches of `lanes`, every quantity an array over the batch's
+    // cells: the loops over the lanes are what the vector units run (one
+    // cell at a time, the 3x3 algebra did not vectorize). The last batch
+    // repeats its last cell in the unused lanes, which add nothing.
     bool           inverted = false;
     const unsigned n_cells  = theta_.size();
-    for (unsigned c = 0; c < n_cells; ++c)
+    for (unsigned first = 0; first < n_cells; first += lanes)
       {
-        const std::uint32_t  *dofs = &cell_dofs_[n_vertices * c];
-        std::array<double, 3> sigma;
-        for (unsigned k = 0; k < 3; ++k)
-          sigma[k] = sigma_myocardium_[k] +
-                     theta_[c] * (sigma_fast_[k] - sigma_myocardium_[k]);
+        const unsigned n_used = std::min(lanes, n_cells - first);
+        unsigned       cell[lanes];
+        for (unsigned l = 0; l < lanes; ++l)
+          cell[l] = first + std::min(l, n_used - 1);
 
-        double cell_mass[n_vertices][n_vertices]      = {};
-        double cell_stiffness[n_vertices][n_vertices] = {};
-        for (unsigned q = 0; q < n_points; ++q)
+        // The vertices' coordinates, directions and G, gathered once.
+        alignas(64) double x[n_vertices][3][lanes],
+          a_node[n_vertices][9][lanes], g_node[n_vertices][9][lanes];
+        alignas(64) double sigma[3][lanes];
+        for (unsigned l = 0; l < lanes; ++l)
           {
-            const double(&phi)[n_vertices]     = reference.value[q];
-            const double(&dphi)[n_vertices][3] = reference.gradient[q];
-            // The trilinear map's Jacobian dx_a/dxi_b and the directions.
-            Tensor<2, 3> jacobian, F = dealii::unit_symmetric_tensor<3>();
-            std::array<Tensor<1, 3>, 3> a;
+            const std::uint32_t *dofs = &cell_dofs_[n_vertices * cell[l]];
             for (unsigned v = 0; v < n_vertices; ++v)
               {
                 const double *node = &nodes_[12 * dofs[v]];
                 for (unsigned i = 0; i < 3; ++i)
-                  for (unsigned j = 0; j < 3; ++j)
-                    jacobian[i][j] += node[i] * dphi[v][j];
-                for (unsigned k = 0; k < 3; ++k)
-                  for (unsigned d = 0; d < 3; ++d)
-                    a[k][d] += phi[v] * node[3 + 3 * k + d];
-                if (deformed)
-                  {
-                    const double *g = &gradient[9 * dofs[v]];
-                    for (unsigned i = 0; i < 3; ++i)
-                      for (unsigned j = 0; j < 3; ++j)
-                        F[i][j] += phi[v] * g[3 * i + j];
-                  }
+                  x[v][i][l] = node[i];
+                for (unsigned c = 0; c < 9; ++c)
+                  a_node[v][c][l] = node[3 + c];
+                for (unsigned c = 0; c < 9; ++c)
+                  g_node[v][c][l] = deformed ? gradient[9 * dofs[v] + c] : 0.0;
               }
-            const double JxW = dealii::determinant(jacobian) * gauss_weight;
-            const Tensor<2, 3> inverse_jacobian_T =
-              dealii::transpose(dealii::invert(jacobian));
+            for (unsigned k = 0; k < 3; ++k)
+              sigma[k][l] =
+                sigma_myocardium_[k] +
+                theta_[cell[l]] * (sigma_fast_[k] - sigma_myocardium_[k]);
+          }
 
-            // Paper Sec. 2.2.1: D from the renormalized interpolants of the
-            // nodal directions, pushed forward by F, then pulled back.
-            Tensor<2, 3> D;
+        alignas(64) double cell_mass[n_upper][lanes]      = {};
+        alignas(64) double cell_stiffness[n_upper][lanes] = {};
+        bool               batch_inverted                 = false;
+        for (unsigned q = 0; q < n_points; ++q)
+          {
+            const double(&phi)[n_vertices]     = reference.value[q];
+            const double(&dphi)[n_vertices][3] = reference.gradient[q];
+            // The trilinear map's Jacobian dx_i/dxi_j, the directions a_k
+            // (component d: a[3k + d]) and F = I + G, interpolated.
+            alignas(64) double jacobian[9][lanes] = {}, a[9][lanes] = {},
+                               F[9][lanes];
+            for (unsigned c = 0; c < 9; ++c)
+              for (unsigned l = 0; l < lanes; ++l)
+                F[c][l] = c % 4 == 0 ? 1.0 : 0.0;
+            for (unsigned v = 0; v < n_vertices; ++v)
+              for (unsigned c = 0; c < 9; ++c)
+                for (unsigned l = 0; l < lanes; ++l)
+                  {
+                    jacobian[c][l] += x[v][c / 3][l] * dphi[v][c % 3];
+                    a[c][l] += phi[v] * a_node[v][c][l];
+                    F[c][l] += phi[v] * g_node[v][c][l];
+                  }
+
+            alignas(64) double JxW[lanes], J[lanes], C[9][lanes],
+              inverse_jacobian_T[9][lanes], D[9][lanes] = {},
+                                            D_reference[9][lanes];
+            cofactor(jacobian, inverse_jacobian_T, JxW);
+            for (unsigned l = 0; l < lanes; ++l)
+              {
+                const double inverse = 1.0 / JxW[l];
+                for (unsigned c = 0; c < 9; ++c)
+                  inverse_jacobian_T[c][l] *= inverse;
+                JxW[l] *= gauss_weight;
+              }
+
+            // Paper Sec. 2.2.1: D from the nodal directions' interpolants
+            // pushed forward by F, D = sum_k sigma_k (F a_k)(F a_k)^T /
+            // |F a_k|^2 (the renormalization of a_k cancels), then pulled
+            // back: J F^{-1} D F^{-T} = cof(F)^T D cof(F) / J.
             for (unsigned k = 0; k < 3; ++k)
               {
-                const Tensor<1, 3> Fa = F * (a[k] / a[k].norm());
-                D += sigma[k] / (Fa * Fa) * dealii::outer_product(Fa, Fa);
+                alignas(64) double Fa[3][lanes], scale[lanes];
+                for (unsigned i = 0; i < 3; ++i)
+                  for (unsigned l = 0; l < lanes; ++l)
+                    Fa[i][l] = F[3 * i][l] * a[3 * k][l] +
+                               F[3 * i + 1][l] * a[3 * k + 1][l] +
+                               F[3 * i + 2][l] * a[3 * k + 2][l];
+                for (unsigned l = 0; l < lanes; ++l)
+                  scale[l] =
+                    sigma[k][l] / (Fa[0][l] * Fa[0][l] + Fa[1][l] * Fa[1][l] +
+                                   Fa[2][l] * Fa[2][l]);
+                for (unsigned i = 0; i < 3; ++i)
+                  for (unsigned j = 0; j < 3; ++j)
+                    for (unsigned l = 0; l < lanes; ++l)
+                      D[3 * i + j][l] += scale[l] * Fa[i][l] * Fa[j][l];
               }
-            const double J = dealii::determinant(F);
-            if (!(J > 0)) // reported on all ranks after the loop
-              {
-                inverted = true;
-                continue;
-              }
-            const Tensor<2, 3> F_inverse = dealii::invert(F);
-            const Tensor<2, 3> D_reference =
-              J * F_inverse * D * dealii::transpose(F_inverse);
+            cofactor(F, C, J);
+            for (unsigned l = 0; l < n_used; ++l)
+              batch_inverted |= !(J[l] > 0);
+            // D_reference = C^T (D C) / J, C the cofactor of F.
+            alignas(64) double DC[9][lanes];
+            for (unsigned i = 0; i < 3; ++i)
+              for (unsigned j = 0; j < 3; ++j)
+                for (unsigned l = 0; l < lanes; ++l)
+                  DC[3 * i + j][l] = D[3 * i][l] * C[j][l] +
+                                     D[3 * i + 1][l] * C[3 + j][l] +
+                                     D[3 * i + 2][l] * C[6 + j][l];
+            for (unsigned i = 0; i < 3; ++i)
+              for (unsigned j = 0; j < 3; ++j)
+                for (unsigned l = 0; l < lanes; ++l)
+                  D_reference[3 * i + j][l] =
+                    (C[i][l] * DC[j][l] + C[3 + i][l] * DC[3 + j][l] +
+                     C[6 + i][l] * DC[6 + j][l]) /
+                    J[l];
 
-            std::array<Tensor<1, 3>, n_vertices> grad, flux;
+            // Physical gradients and fluxes of the shape functions.
+            alignas(64) double grad[n_vertices][3][lanes],
+              flux[n_vertices][3][lanes];
             for (unsigned v = 0; v < n_vertices; ++v)
-              {
-                Tensor<1, 3> reference_gradient;
-                for (unsigned d = 0; d < 3; ++d)
-                  reference_gradient[d] = dphi[v][d];
-                grad[v] = inverse_jacobian_T * reference_gradient;
-                flux[v] = D_reference * grad[v];
-              }
-            // Both matrices are symmetric: the upper triangle, mirrored
-            // below.
-            const double JJxW = J * JxW;
+              for (unsigned i = 0; i < 3; ++i)
+                for (unsigned l = 0; l < lanes; ++l)
+                  grad[v][i][l] =
+                    inverse_jacobian_T[3 * i][l] * dphi[v][0] +
+                    inverse_jacobian_T[3 * i + 1][l] * dphi[v][1] +
+                    inverse_jacobian_T[3 * i + 2][l] * dphi[v][2];
+            for (unsigned v = 0; v < n_vertices; ++v)
+              for (unsigned i = 0; i < 3; ++i)
+                for (unsigned l = 0; l < lanes; ++l)
+                  flux[v][i][l] = D_reference[3 * i][l] * grad[v][0][l] +
+                                  D_reference[3 * i + 1][l] * grad[v][1][l] +
+                                  D_reference[3 * i + 2][l] * grad[v][2][l];
+            // Both matrices are symmetric: the upper triangle.
+            unsigned e = 0;
             for (unsigned i = 0; i < n_vertices; ++i)
-              for (unsigned j = i; j < n_vertices; ++j)
+              for (unsigned j = i; j < n_vertices; ++j, ++e)
                 {
-                  cell_mass[i][j] += JJxW * phi[i] * phi[j];
-                  cell_stiffness[i][j] += JxW * (flux[i] * grad[j]);
+                  const double phi_ij = phi[i] * phi[j];
+                  for (unsigned l = 0; l < lanes; ++l)
+                    {
+                      cell_mass[e][l] += J[l] * JxW[l] * phi_ij;
+                      cell_stiffness[e][l] +=
+                        JxW[l] * (flux[i][0][l] * grad[j][0][l] +
+                                  flux[i][1][l] * grad[j][1][l] +
+                                  flux[i][2][l] * grad[j][2][l]);
+                    }
                 }
           }
-        for (unsigned i = 0; i < n_vertices; ++i)
-          for (unsigned j = 0; j < i; ++j)
-            {
-              cell_mass[i][j]      = cell_mass[j][i];
-              cell_stiffness[i][j] = cell_stiffness[j][i];
-            }
+        inverted |= batch_inverted;
 
-        const std::uint8_t *offsets = &offsets_[n_entries * c];
-        for (unsigned i = 0; i < n_vertices; ++i)
+        for (unsigned l = 0; l < n_used; ++l)
           {
-            const int row = row_[dofs[i]];
-            if (row < 0)
-              continue;
-            double *m = mass_rows[row], *s = system_rows[row];
-            for (unsigned j = 0; j < n_vertices; ++j)
+            const std::uint32_t *dofs    = &cell_dofs_[n_vertices * cell[l]];
+            const std::uint8_t  *offsets = &offsets_[n_entries * cell[l]];
+            for (unsigned i = 0; i < n_vertices; ++i)
               {
-                const unsigned e = offsets[n_vertices * i + j];
-                m[e] += cell_mass[i][j];
-                s[e] += cell_stiffness[i][j] + mass_factor * cell_mass[i][j];
+                const int row = row_[dofs[i]];
+                if (row < 0)
+                  continue;
+                double *m = mass_rows[row], *s = system_rows[row];
+                for (unsigned j = 0; j < n_vertices; ++j)
+                  {
+                    const unsigned upper   = upper_index(i, j);
+                    const unsigned offset  = offsets[n_vertices * i + j];
+                    const double   mass_ij = cell_mass[upper][l];
+                    m[offset] += mass_ij;
+                    s[offset] +=
+                      cell_stiffness[upper][l] + mass_factor * mass_ij;
+                  }
               }
           }
       }
