@@ -3,7 +3,6 @@
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/trilinos_index_access.h>
 
@@ -19,7 +18,6 @@ namespace solver::ep
 {
   namespace
   {
-    using dealii::Tensor;
     using dealii::types::global_dof_index;
     using TrilinosIndex = dealii::TrilinosWrappers::types::int_type;
 
