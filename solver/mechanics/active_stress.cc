@@ -32,12 +32,11 @@ namespace solver::mechanics
     // D_lj = sum_x T_a n_x / lambda_x x_l x_j, the coefficient of delta_ik.
     double        D[3][3] = {};
     double *const out     = A.begin_raw();
-    // The rank-one terms, in rows padded to 16 (two full vector registers:
-    // a row of 9 does not vectorize), added to A at the end.
-    constexpr unsigned int width       = 16;
-    alignas(64) double     v[3][width] = {};
-    double                 rank_one[3];
-    unsigned int           n_rank_one = 0;
+    // The rank-one terms, collected and added to A after the loop over the
+    // directions (a contiguous loop the compiler vectorizes).
+    double       v[3][9];
+    double       rank_one[3];
+    unsigned int n_rank_one = 0;
     for (unsigned int x = 0; x < n_directions; ++x)
       {
         if (proportions[x] == 0)
@@ -73,12 +72,9 @@ namespace solver::mechanics
     for (unsigned int t = 0; t < n_rank_one; ++t)
       for (unsigned int I = 0; I < 9; ++I)
         {
-          const double       cv = rank_one[t] * v[t][I];
-          alignas(64) double row[width];
-          for (unsigned int K = 0; K < width; ++K)
-            row[K] = cv * v[t][K];
+          const double cv = rank_one[t] * v[t][I];
           for (unsigned int K = 0; K < 9; ++K)
-            out[9 * I + K] += row[K];
+            out[9 * I + K] += cv * v[t][K];
         }
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)

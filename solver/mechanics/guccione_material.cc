@@ -204,7 +204,9 @@ namespace solver::mechanics
                   U_prime * point.cofactor[i][j];
 
     constexpr unsigned int n_terms = 8;
-    double                 v[n_terms][9];
+    // Rows padded to 16 (see the accumulation below); the padding stays 0.
+    constexpr unsigned int width             = 16;
+    alignas(64) double     v[n_terms][width] = {};
     double                 c[n_terms];
     const double           scale = parameters_.a * point.exp_Q;
     unsigned int           r     = 0;
@@ -247,22 +249,17 @@ namespace solver::mechanics
     // A[i][j][k][l] is entry (3i+j, 3k+l) of a row-major 9x9 matrix,
     // accumulated as rank-one updates in rows padded to 16 (two full vector
     // registers: a row of 9 does not vectorize).
-    constexpr unsigned int width                  = 16;
-    alignas(64) double     padded[n_terms][width] = {};
-    for (unsigned int t = 0; t < n_terms; ++t)
-      for (unsigned int K = 0; K < 9; ++K)
-        padded[t][K] = v[t][K];
     alignas(64) double rows[9][width];
     for (unsigned int I = 0; I < 9; ++I)
       {
         const double cv = c[0] * v[0][I];
         for (unsigned int K = 0; K < width; ++K)
-          rows[I][K] = cv * padded[0][K];
+          rows[I][K] = cv * v[0][K];
         for (unsigned int t = 1; t < n_terms; ++t)
           {
             const double cv_t = c[t] * v[t][I];
             for (unsigned int K = 0; K < width; ++K)
-              rows[I][K] += cv_t * padded[t][K];
+              rows[I][K] += cv_t * v[t][K];
           }
       }
     double *const out = A.begin_raw();

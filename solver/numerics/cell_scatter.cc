@@ -1,6 +1,7 @@
 #include "solver/numerics/cell_scatter.h"
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/lac/trilinos_index_access.h>
 
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_FEVector.h>
@@ -12,7 +13,7 @@ namespace solver::numerics
   namespace
   {
     using dealii::types::global_dof_index;
-    using TrilinosIndex = int;
+    using TrilinosIndex = dealii::TrilinosWrappers::types::int_type;
 
     /// The values of the owned rows of @p matrix, row after row.
     double *
