@@ -116,7 +116,7 @@ target_link_libraries(heartloop_core heartloop_io nlohmann_json::nlohmann_json)
 # Shared numerics: Newton's method, AMG set-ups, preconditioner reuse, load
 # continuation, Anderson acceleration, the cells' scatter into the system.
 add_library(heartloop_numerics STATIC solver/numerics/amg.cc solver/numerics/anderson_acceleration.cc
-            solver/numerics/cell_scatter.cc solver/numerics/newton_solver.cc)
+            solver/numerics/cell_scatter.cc solver/numerics/ghost_import.cc solver/numerics/newton_solver.cc)
 heartloop_setup_dealii_target(heartloop_numerics)
 
 add_library(heartloop_circulation STATIC

@@ -37,13 +37,13 @@ heartloop_unit_test(circulation_tests DEALII ON
 heartloop_unit_test(numerics_tests DEALII ON
   SOURCES numerics/newton_solver_test.cc numerics/anderson_acceleration_test.cc
   LIBRARIES heartloop_numerics)
-heartloop_unit_test(cell_scatter_tests MPI
-  SOURCES numerics/cell_scatter_test.cc
+heartloop_unit_test(numerics_mpi_tests MPI
+  SOURCES numerics/cell_scatter_test.cc numerics/ghost_import_test.cc
   LIBRARIES heartloop_numerics)
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
-add_test(NAME cell_scatter.two_ranks
-         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:cell_scatter_tests>)
-set_tests_properties(cell_scatter.two_ranks PROPERTIES LABELS "unit;mpi"
+add_test(NAME numerics_mpi.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:numerics_mpi_tests>)
+set_tests_properties(numerics_mpi.two_ranks PROPERTIES LABELS "unit;mpi"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 heartloop_unit_test(core_tests DEALII ON

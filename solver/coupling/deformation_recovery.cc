@@ -5,9 +5,8 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/sparsity_tools.h>
-#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
 
 
 namespace solver::coupling
@@ -90,7 +89,22 @@ namespace solver::coupling
     dealii::DoFTools::extract_locally_relevant_dofs(ep, ep_relevant);
     for (Vector &component : ep_gradient_)
       component.reinit(ep_owned, ep_relevant, ep.get_communicator());
-    jacobi_.initialize(mass_);
+    ep_owned_.reinit(ep_owned, ep.get_communicator());
+    for (const auto dof : ep_nodes_)
+      ep_node_positions_.push_back(ep_owned.index_within_set(dof));
+    to_ep_ghosts_ =
+      std::make_unique<numerics::GhostImport>(ep_owned_, ep_gradient_[0]);
+    mechanics_owned_.reinit(owned, comm);
+    for (Vector &component : projected_)
+      component.reinit(owned, relevant, comm);
+    to_mechanics_ghosts_ =
+      std::make_unique<numerics::GhostImport>(mechanics_owned_, projected_[0]);
+    // M is fixed: its sparse LU once, nine triangular solves per update.
+    mass_solver_ = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
+      direct_control_,
+      dealii::TrilinosWrappers::SolverDirect::AdditionalData(false,
+                                                             "Amesos_Klu"));
+    mass_solver_->initialize(mass_);
   }
 
   void
@@ -150,24 +164,24 @@ namespace solver::coupling
         ++scalar_cell;
       }
 
-    Vector solution(owned, comm), ghosted(owned, relevant, comm);
+    // G_ij = M^{-1} b_ij on the mechanics mesh, then at the EP nodes (all
+    // nine components in one transfer).
+    std::array<const Vector *, 9> fields;
     for (unsigned c = 0; c < 9; ++c)
       {
         rhs[c].compress(dealii::VectorOperation::add);
-        // The Q1 mass matrix has condition number O(1) on shape-regular
-        // meshes: Jacobi-CG converges in a few tens of iterations.
-        dealii::SolverControl control(1000, 1e-12 * rhs[c].l2_norm() + 1e-300);
-        dealii::SolverCG<Vector> cg(control);
-        solution = 0;
-        cg.solve(mass_, solution, rhs[c], jacobi_);
-        ghosted = solution;
-
-        const std::vector<double> at_nodes = to_ep_nodes_->values(ghosted);
-        Vector owned_values(ep_.locally_owned_dofs(), ep_.get_communicator());
+        mass_solver_->solve(mechanics_owned_, rhs[c]);
+        to_mechanics_ghosts_->copy(mechanics_owned_, projected_[c]);
+        fields[c] = &projected_[c];
+      }
+    const std::vector<std::array<double, 9>> at_nodes =
+      to_ep_nodes_->values<9>(fields);
+    for (unsigned c = 0; c < 9; ++c)
+      {
+        double *values = ep_owned_.begin();
         for (unsigned k = 0; k < ep_nodes_.size(); ++k)
-          owned_values[ep_nodes_[k]] = at_nodes[k];
-        owned_values.compress(dealii::VectorOperation::insert);
-        ep_gradient_[c] = owned_values;
+          values[ep_node_positions_[k]] = at_nodes[k][c];
+        to_ep_ghosts_->copy(ep_owned_, ep_gradient_[c]);
       }
   }
 

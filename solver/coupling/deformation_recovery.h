@@ -5,11 +5,13 @@
 
 #include "solver/coupling/point_transfer.h"
 #include "solver/ep/monodomain_solver.h"
+#include "solver/numerics/ghost_import.h"
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/mapping.h>
-#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -64,10 +66,17 @@ namespace solver::coupling
     dealii::FE_Q<3>              scalar_fe_;
     dealii::DoFHandler<3>        scalar_dofs_; // Q1 on the mechanics mesh
     dealii::IndexSet             relevant_;
-    dealii::TrilinosWrappers::SparseMatrix       mass_;
-    dealii::TrilinosWrappers::PreconditionJacobi jacobi_;
-    std::unique_ptr<PointTransfer>               to_ep_nodes_;
+    dealii::TrilinosWrappers::SparseMatrix                  mass_;
+    dealii::SolverControl                                   direct_control_;
+    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> mass_solver_;
+    std::unique_ptr<PointTransfer>                          to_ep_nodes_;
     std::vector<dealii::types::global_dof_index> ep_nodes_; // owned, in order
-    std::array<Vector, 9>                        ep_gradient_;
+    std::vector<unsigned int> ep_node_positions_; // of ep_nodes_ in the owned
+    std::array<Vector, 9>     ep_gradient_;
+    // Work vectors of fixed layouts and their ghost imports.
+    Vector                                 mechanics_owned_, ep_owned_;
+    std::array<Vector, 9>                  projected_; // G_ij, mechanics mesh
+    std::unique_ptr<numerics::GhostImport> to_mechanics_ghosts_;
+    std::unique_ptr<numerics::GhostImport> to_ep_ghosts_;
   };
 } // namespace solver::coupling

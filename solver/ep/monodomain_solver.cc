@@ -321,6 +321,9 @@ namespace solver::ep
     activation_ghosted_.reinit(locally_owned_,
                                locally_relevant_,
                                communicator_);
+    calcium_owned_.reinit(locally_owned_, communicator_);
+    to_ghosts_ =
+      std::make_unique<numerics::GhostImport>(potential_, potential_ghosted_);
     extrapolated_.assign(n_owned, 0.0);
     ionic_current_.assign(n_owned, 0.0);
 
@@ -525,29 +528,28 @@ namespace solver::ep
   const MonodomainSolver::Vector &
   MonodomainSolver::potential() const
   {
-    potential_ghosted_ = potential_;
+    to_ghosts_->copy(potential_, potential_ghosted_);
     return potential_ghosted_;
   }
 
   const MonodomainSolver::Vector &
   MonodomainSolver::calcium() const
   {
-    Vector owned(locally_owned_, communicator_);
     if (cells_)
       {
         const double *calcium = cells_->Ca_i();
-        double       *values  = owned.begin();
+        double       *values  = calcium_owned_.begin();
         for (unsigned i = 0; i < locally_owned_.n_elements(); ++i)
           values[i] = calcium[i];
       }
-    calcium_ghosted_ = owned;
+    to_ghosts_->copy(calcium_owned_, calcium_ghosted_);
     return calcium_ghosted_;
   }
 
   const MonodomainSolver::Vector &
   MonodomainSolver::activation_time() const
   {
-    activation_ghosted_ = activation_owned_;
+    to_ghosts_->copy(activation_owned_, activation_ghosted_);
     return activation_ghosted_;
   }
 

@@ -8,6 +8,7 @@
 #include "solver/ep/monodomain_parameters.h"
 #include "solver/fibers/fiber_field.h"
 
+#include "solver/numerics/ghost_import.h"
 #include "solver/numerics/preconditioner_reuse.h"
 
 #include <deal.II/base/function.h>
@@ -286,8 +287,11 @@ namespace solver::ep
     bool                history_valid_; ///< u^{n-1} may be used (BDF2)
 
     mutable Vector potential_ghosted_;
+    mutable Vector calcium_owned_;
     mutable Vector calcium_ghosted_;
     mutable Vector activation_ghosted_;
+    /// The owned -> ghosted copies of the three above (one Epetra_Import).
+    std::unique_ptr<numerics::GhostImport> to_ghosts_;
 
     double             time_;
     unsigned           n_steps_;

@@ -26,6 +26,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -271,6 +272,45 @@ namespace
     EXPECT_GT(dealii::Utilities::MPI::max(interpolation_error, MPI_COMM_WORLD),
               1e-3);
     EXPECT_EQ(transfer.values(meshes.coarse_interpolant(wavy)), coarse_values);
+  }
+
+  // The deformation recovery transfers the nine components of grad d in
+  // one evaluation: each must be what the field alone gives, bit for bit
+  // (the same sums), at every kind of point (the mean where a point lies in
+  // several cells).
+  TEST(PointTransfer, SeveralFieldsAtOnceEqualEachAlone)
+  {
+    const NestedMeshes  meshes(make_box);
+    const Field         wavy_field = wavy, linear_field = linear;
+    const CoarsePoints  targets(meshes,
+                               reference_points(),
+                               {&wavy_field, &linear_field});
+    PointTransfer       transfer(meshes.fine_dofs, targets.points);
+    std::vector<Vector> fields;
+    for (unsigned k = 0; k < 9; ++k)
+      fields.push_back(meshes.fine_interpolant(
+        [k](const Point<3> &x) { return (k + 1) * wavy(x) + k * linear(x); }));
+    std::array<const Vector *, 9> pointers;
+    for (unsigned k = 0; k < 9; ++k)
+      pointers[k] = &fields[k];
+    const std::vector<std::array<double, 9>> together =
+      transfer.values<9>(pointers);
+    ASSERT_EQ(together.size(), targets.points.size());
+    for (unsigned k = 0; k < 9; ++k)
+      {
+        const std::vector<double> alone = transfer.values(fields[k]);
+        for (std::size_t i = 0; i < alone.size(); ++i)
+          ASSERT_EQ(together[i][k], alone[i])
+            << "field " << k << ", point " << i;
+      }
+    // Fields of another layout are refused.
+    const auto       n_dofs = meshes.fine_dofs.n_dofs();
+    dealii::IndexSet longer(n_dofs + 1);
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      longer.add_range(0, n_dofs + 1);
+    const Vector other(longer, MPI_COMM_WORLD);
+    pointers[4] = &other;
+    EXPECT_THROW(transfer.values<9>(pointers), std::logic_error);
   }
 
   TEST(PointTransfer, CoarseQ1FieldIsExactOnNestedBiventricle)
