@@ -107,6 +107,7 @@ heartloop_setup_plain_target(heartloop_analysis)
 
 add_library(heartloop_core STATIC
   solver/core/input_error.cc
+  solver/core/memory.cc
   solver/core/progress_reporter.cc
   solver/core/scene.cc
   solver/core/time_parameters.cc)

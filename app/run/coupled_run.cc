@@ -13,6 +13,7 @@
 #include "app/run/vtu_series_sink.h"
 #include "app/scene/scene_loading.h"
 #include "solver/core/input_error.h"
+#include "solver/core/memory.h"
 #include "solver/core/progress_reporter.h"
 #include "solver/core/units.h"
 #include "solver/io/atomic_file.h"
@@ -331,6 +332,9 @@ namespace app
                                       resolved_scene_);
       }
 
+    // The set-up's transients freed, their pages back to the system.
+    solver::core::release_free_memory();
+
     // The sinks, in the order they are fed.
     const solver::fibers::FiberField &fibers = coupled_->fibers();
     auto traces = std::make_unique<TraceSink>(*model_, out_);
@@ -359,12 +363,17 @@ namespace app
       coupling.checkpoints_kept,
       coupled_->mechanics_mesh(),
       std::vector<const RunSink *>{traces.get(), series.get()});
-    sinks_.push_back(std::move(traces));
-    sinks_.push_back(std::move(series));
-    sinks_.push_back(std::move(states));
+    const auto add = [this](const char *name, std::unique_ptr<RunSink> sink) {
+      sinks_.push_back(std::move(sink));
+      sink_names_.push_back(name);
+      sink_wall_s_.push_back(0);
+    };
+    add("traces_and_wall_probe", std::move(traces));
+    add("vtu", std::move(series));
+    add("saved_states", std::move(states));
     if (frames)
-      sinks_.push_back(std::move(frames));
-    sinks_.push_back(std::move(checkpoints));
+      add("frames", std::move(frames));
+    add("checkpoints", std::move(checkpoints));
 
     RunMoment    now{*model_, progress_};
     const double duration =
@@ -433,12 +442,16 @@ namespace app
   void
   CoupledRun::feed(void (RunSink::*hook)(RunMoment &), RunMoment &now)
   {
-    const auto started = std::chrono::steady_clock::now();
-    for (const auto &sink : sinks_)
-      ((*sink).*hook)(now);
-    progress_.output_wall_s +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
-        .count();
+    for (std::size_t k = 0; k < sinks_.size(); ++k)
+      {
+        const auto started = std::chrono::steady_clock::now();
+        ((*sinks_[k]).*hook)(now);
+        const double seconds = std::chrono::duration<double>(
+                                 std::chrono::steady_clock::now() - started)
+                                 .count();
+        progress_.output_wall_s += seconds;
+        sink_wall_s_[k] += seconds;
+      }
   }
 
   void
@@ -446,6 +459,7 @@ namespace app
   {
     feed(&RunSink::frame, now);
     ++progress_.frame;
+    solver::core::release_free_memory(); // the output's DataOut patches
   }
 
   void
@@ -453,6 +467,9 @@ namespace app
   {
     const std::pair<double, double> activation =
       total_activation_time(model_->electrophysiology());
+    const std::vector<std::size_t> peaks =
+      dealii::Utilities::MPI::all_gather(comm_,
+                                         solver::core::peak_resident_bytes());
     if (!is_root_)
       return;
     const auto                                 &trace    = traces_->trace();
@@ -508,6 +525,14 @@ namespace app
                              {"mechanics", split.mechanics},
                              {"circulation", split.circulation},
                              {"output", progress_.output_wall_s}};
+    // Of the outputs, per sink: this process's part only (from its resume).
+    nlohmann::ordered_json by_sink;
+    for (std::size_t k = 0; k < sinks_.size(); ++k)
+      by_sink[sink_names_[k]] = sink_wall_s_[k];
+    report["wall_time_s"]["output_by_sink_since_start"] = by_sink;
+    report["peak_resident_GB_per_rank"] = nlohmann::ordered_json::array();
+    for (const std::size_t bytes : peaks)
+      report["peak_resident_GB_per_rank"].push_back(bytes / 1e9);
     if (record_)
       report["resumed_from"] = checkpoint_->string();
     report["steps"]   = progress_.steps;

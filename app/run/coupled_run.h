@@ -119,6 +119,8 @@ namespace app
 
     RunProgress                           progress_;
     std::vector<std::unique_ptr<RunSink>> sinks_;
+    std::vector<std::string>              sink_names_;  ///< for the report
+    std::vector<double>                   sink_wall_s_; ///< in each [s]
     const TraceSink                      *traces_ = nullptr;
     const VtuSeriesSink                  *series_ = nullptr;
     std::string                           failure_;
