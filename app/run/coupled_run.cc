@@ -364,9 +364,7 @@ namespace app
       coupled_->mechanics_mesh(),
       std::vector<const RunSink *>{traces.get(), series.get()});
     const auto add = [this](const char *name, std::unique_ptr<RunSink> sink) {
-      sinks_.push_back(std::move(sink));
-      sink_names_.push_back(name);
-      sink_wall_s_.push_back(0);
+      sinks_.push_back({name, std::move(sink)});
     };
     add("traces_and_wall_probe", std::move(traces));
     add("vtu", std::move(series));
@@ -386,8 +384,8 @@ namespace app
                                             parameters_.time.heartbeat_period);
     if (record_)
       {
-        for (const auto &sink : sinks_)
-          sink->restore(*record_);
+        for (const auto &timed : sinks_)
+          timed.sink->restore(*record_);
         progress_.steps           = record_->steps;
         progress_.frame           = record_->frame;
         progress_.previous_wall_s = record_->wall_s;
@@ -442,15 +440,15 @@ namespace app
   void
   CoupledRun::feed(void (RunSink::*hook)(RunMoment &), RunMoment &now)
   {
-    for (std::size_t k = 0; k < sinks_.size(); ++k)
+    for (TimedSink &timed : sinks_)
       {
         const auto started = std::chrono::steady_clock::now();
-        ((*sinks_[k]).*hook)(now);
+        ((*timed.sink).*hook)(now);
         const double seconds = std::chrono::duration<double>(
                                  std::chrono::steady_clock::now() - started)
                                  .count();
         progress_.output_wall_s += seconds;
-        sink_wall_s_[k] += seconds;
+        timed.wall_s += seconds;
       }
   }
 
@@ -527,8 +525,8 @@ namespace app
                              {"output", progress_.output_wall_s}};
     // Of the outputs, per sink: this process's part only (from its resume).
     nlohmann::ordered_json by_sink;
-    for (std::size_t k = 0; k < sinks_.size(); ++k)
-      by_sink[sink_names_[k]] = sink_wall_s_[k];
+    for (const TimedSink &timed : sinks_)
+      by_sink[timed.name] = timed.wall_s;
     report["wall_time_s"]["output_by_sink_since_start"] = by_sink;
     report["peak_resident_GB_per_rank"] = nlohmann::ordered_json::array();
     for (const std::size_t bytes : peaks)

@@ -117,14 +117,19 @@ namespace app
     std::array<std::vector<solver::circulation::PressureVolumeSample>, 2>
       edpvr_;
 
-    RunProgress                           progress_;
-    std::vector<std::unique_ptr<RunSink>> sinks_;
-    std::vector<std::string>              sink_names_;  ///< for the report
-    std::vector<double>                   sink_wall_s_; ///< in each [s]
-    const TraceSink                      *traces_ = nullptr;
-    const VtuSeriesSink                  *series_ = nullptr;
-    std::string                           failure_;
-    bool                                  stopped_ = false;
+    RunProgress progress_;
+    /// A sink, its name in the report and the wall time spent in it [s].
+    struct TimedSink
+    {
+      std::string              name;
+      std::unique_ptr<RunSink> sink;
+      double                   wall_s = 0;
+    };
+    std::vector<TimedSink> sinks_;
+    const TraceSink       *traces_ = nullptr;
+    const VtuSeriesSink   *series_ = nullptr;
+    std::string            failure_;
+    bool                   stopped_ = false;
   };
 
   /// CoupledRun(...).run().
