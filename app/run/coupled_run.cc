@@ -333,7 +333,9 @@ namespace app
       }
 
     // The set-up's transients freed, their pages back to the system.
+    solver::core::log_memory("after the set-up", comm_);
     solver::core::release_free_memory();
+    solver::core::log_memory("after the set-up, freed pages returned", comm_);
 
     // The sinks, in the order they are fed.
     const solver::fibers::FiberField &fibers = coupled_->fibers();
@@ -401,7 +403,8 @@ namespace app
 
     // The step in progress is finished before a signal stops the run.
     const SignalFlag signals;
-    for (unsigned n = progress_.step + 1; n <= n_steps; ++n)
+    const unsigned   first_step = progress_.step + 1;
+    for (unsigned n = first_step; n <= n_steps; ++n)
       {
         try
           {
@@ -417,6 +420,8 @@ namespace app
             break;
           }
         progress_.step = n;
+        if (n == first_step)
+          solver::core::log_memory("after the first step", comm_);
         feed(&RunSink::sample, now);
         if (n % every == 0 || n == n_steps)
           output_frame(now);
@@ -457,6 +462,7 @@ namespace app
   {
     feed(&RunSink::frame, now);
     ++progress_.frame;
+    solver::core::log_memory("after an output", comm_);
     solver::core::release_free_memory(); // the output's DataOut patches
   }
 

@@ -2,6 +2,8 @@
 // to the operating system.
 #pragma once
 
+#include <mpi.h>
+
 #include <cstddef>
 
 namespace solver::core
@@ -18,4 +20,21 @@ namespace solver::core
   /// /proc/self/status) [bytes]; 0 where unknown.
   std::size_t
   peak_resident_bytes();
+
+  /// This process's resident set now (VmRSS) [bytes]; 0 where unknown.
+  std::size_t
+  resident_bytes();
+
+  /// Heap bytes in use by the program (glibc's mallinfo2: small blocks and
+  /// mmapped ones), the resident set without what the allocator keeps free;
+  /// 0 without glibc.
+  std::size_t
+  heap_in_use_bytes();
+
+  /// With HEARTLOOP_MEMORY_LOG set in the environment, rank 0 prints one
+  /// line "memory <what>: resident a b ... GB, heap c d ... GB" with every
+  /// rank's figures (collective). How the set-up's memory was itemized
+  /// (docs/performance.md); silent otherwise.
+  void
+  log_memory(const char *what, MPI_Comm communicator);
 } // namespace solver::core

@@ -3,6 +3,7 @@
 
 #include "solver/activation/active_force_model.h"
 #include "solver/core/input_error.h"
+#include "solver/core/memory.h"
 #include "solver/core/units.h"
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/biventricle_mesh.h"
@@ -29,6 +30,7 @@ namespace solver::coupling
     geometry::BiventricleMesh(parameters.geometry).create(mechanics_mesh_);
     if (parameters.coupling.ep_refinements > 0)
       geometry::BiventricleMesh(parameters.geometry).create(ep_mesh_);
+    core::log_memory("meshes", comm);
     network_ = activation::Rdq18Ann::load(parameters.activation.weights_folder);
     if (parameters.coupling.reference_configuration.recover &&
         mechanics_mesh_.n_global_levels() > 1)
@@ -102,14 +104,18 @@ namespace solver::coupling
   void
   CoupledModel::refine_and_generate_fibers()
   {
-    const ModelParameters &p = parameters_;
+    const ModelParameters &p    = parameters_;
+    const MPI_Comm         comm = mechanics_mesh_.get_communicator();
+    core::log_memory("before the EP mesh is refined", comm);
     if (p.coupling.ep_refinements > 0)
       ep_mesh_.refine_global(p.coupling.ep_refinements);
+    core::log_memory("EP mesh refined", comm);
     fibers_.emplace(
       fibers::FiberGenerator(mechanics_mesh_, p.fibers).generate());
     if (p.coupling.ep_refinements > 0)
       fine_fibers_.emplace(
         fibers::FiberGenerator(ep_mesh_, p.fibers).generate());
+    core::log_memory("fibers on both meshes", comm);
     electrophysiology_ = p.electrophysiology;
     calibration_.reset();
     const ep::ConductionVelocityParameters &cv =
@@ -122,7 +128,7 @@ namespace solver::coupling
                                          ? cv.element_size
                                          : ep::mean_edge_length(ep_mesh()),
                                        p.ep_run.cell_cache_folder,
-                                       mechanics_mesh_.get_communicator());
+                                       comm);
         electrophysiology_.myocardium = calibration_->myocardium;
         electrophysiology_.fast_layer = calibration_->fast_layer;
       }
@@ -153,6 +159,8 @@ namespace solver::coupling
   {
     model_.reset();
     model_ = std::make_unique<Electromechanics>(*setup_, state);
+    core::log_memory("Electromechanics built",
+                     mechanics_mesh_.get_communicator());
     return *model_;
   }
 

@@ -87,8 +87,11 @@ namespace solver::coupling
 
     dealii::IndexSet ep_relevant;
     dealii::DoFTools::extract_locally_relevant_dofs(ep, ep_relevant);
-    for (Vector &component : ep_gradient_)
-      component.reinit(ep_owned, ep_relevant, ep.get_communicator());
+    // One Epetra map for the nine (one of its own costs about 40 bytes per
+    // relevant dof).
+    ep_gradient_[0].reinit(ep_owned, ep_relevant, ep.get_communicator());
+    for (unsigned i = 1; i < ep_gradient_.size(); ++i)
+      ep_gradient_[i].reinit(ep_gradient_[0]);
     ep_owned_.reinit(ep_owned, ep.get_communicator());
     for (const auto dof : ep_nodes_)
       ep_node_positions_.push_back(ep_owned.index_within_set(dof));

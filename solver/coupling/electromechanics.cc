@@ -1,6 +1,7 @@
 // The SIS time loop of the 3D-0D model.
 #include "solver/coupling/electromechanics.h"
 
+#include "solver/core/memory.h"
 #include "solver/core/units.h"
 #include "solver/io/binary_archive.h"
 #include "solver/numerics/load_continuation.h"
@@ -40,6 +41,7 @@ namespace solver::coupling
       mechanics_tria,
       mechanics::MechanicsBoundaries::biventricle());
     mechanics_->set_material_frames(setup.mechanics_fibers);
+    core::log_memory("  mechanics solver", communicator());
 
     // Every heartbeat is paced (the stimuli repeat with T_hb).
     ep::MonodomainParameters ep_parameters = setup.electrophysiology;
@@ -49,6 +51,7 @@ namespace solver::coupling
       std::make_unique<ep::MonodomainSolver>(ep_parameters, setup.ep_fibers);
     if (setup.cell_state)
       ep_->set_cell_state(*setup.cell_state);
+    core::log_memory("  monodomain solver", communicator());
 
     const unsigned n_points = mechanics_->n_quadrature_points();
     force_ = std::make_unique<activation::ActiveForceModel>(setup.network,
@@ -70,6 +73,7 @@ namespace solver::coupling
     force_->initialize(resting > 0 ? resting : setup.activation.initial_calcium,
                        2.2);
     sl_.assign(n_points, 2.2);
+    core::log_memory("  active force and calcium transfer", communicator());
 
     constrained_ = std::make_unique<VolumeConstrainedMechanics>(
       *mechanics_,
@@ -78,6 +82,7 @@ namespace solver::coupling
       setup.coupling.saddle_point);
     circulation_ = std::make_unique<circulation::ClosedLoopCirculation>(
       setup.circulation, setup.heartbeat_period, lv_, rv_);
+    core::log_memory("  volume constraints and circulation", communicator());
     if (coupling_.mechano_electric_feedback)
       deformation_ =
         std::make_unique<DeformationRecovery>(mechanics_->dof_handler(),

@@ -5,6 +5,7 @@
 #include "solver/numerics/amg.h"
 
 #include "solver/core/input_error.h"
+#include "solver/core/memory.h"
 #include "solver/core/units.h"
 #include "solver/ep/ttp06_kernel.h"
 #include "solver/geometry/boundary_ids.h"
@@ -221,10 +222,12 @@ namespace solver::ep
     dealii::DoFTools::extract_locally_relevant_dofs(*dof_handler, relevant);
     const MPI_Comm communicator = triangulation.get_communicator();
 
-    const auto constant = [&](const double value) {
+    const fibers::FiberField::Vector layout(owned, relevant, communicator);
+    const auto                       constant = [&](const double value) {
       fibers::FiberField::Vector owned_vector(owned, communicator);
       owned_vector = value;
-      fibers::FiberField::Vector ghosted(owned, relevant, communicator);
+      fibers::FiberField::Vector ghosted;
+      ghosted.reinit(layout); // one Epetra map for all
       ghosted = owned_vector;
       return ghosted;
     };
@@ -316,11 +319,11 @@ namespace solver::ep
     activation_owned_.reinit(locally_owned_, communicator_);
     rhs_.reinit(locally_owned_, communicator_);
     work_.reinit(locally_owned_, communicator_);
-    potential_ghosted_.reinit(locally_owned_, locally_relevant_, communicator_);
-    calcium_ghosted_.reinit(locally_owned_, locally_relevant_, communicator_);
-    activation_ghosted_.reinit(locally_owned_,
-                               locally_relevant_,
-                               communicator_);
+    // The fibers' layout, whose Epetra map the ghosted vectors share (one
+    // of its own costs about 40 bytes per relevant dof).
+    potential_ghosted_.reinit(fibers.f0[0]);
+    calcium_ghosted_.reinit(fibers.f0[0]);
+    activation_ghosted_.reinit(fibers.f0[0]);
     calcium_owned_.reinit(locally_owned_, communicator_);
     to_ghosts_ =
       std::make_unique<numerics::GhostImport>(potential_, potential_ghosted_);
@@ -334,6 +337,7 @@ namespace solver::ep
       }
     previous_potential_ = potential_;
     activation_owned_   = -1;
+    core::log_memory("  monodomain vectors and cell states", communicator_);
 
     assemble_matrices(1.0);
   }

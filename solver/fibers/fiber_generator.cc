@@ -140,7 +140,6 @@ namespace solver::fibers
     };
 
     const dealii::IndexSet &owned        = laplace.locally_owned_dofs();
-    const dealii::IndexSet &relevant     = laplace.locally_relevant_dofs();
     const MPI_Comm          communicator = dof_handler->get_communicator();
     std::array<Vector, 3>   f0, s0, n0, transmural;
     for (unsigned d = 0; d < 3; ++d)
@@ -200,8 +199,8 @@ namespace solver::fibers
 
     const auto ghosted = [&](Vector &owned_vector) {
       owned_vector.compress(dealii::VectorOperation::insert);
-      Vector result(owned, relevant, communicator);
-      result = owned_vector;
+      Vector result = laplace.ghosted_vector();
+      result        = owned_vector;
       return result;
     };
     for (unsigned d = 0; d < 3; ++d)
@@ -211,9 +210,8 @@ namespace solver::fibers
         field.n0[d]         = ghosted(n0[d]);
         field.transmural[d] = ghosted(transmural[d]);
       }
-    field.phi    = ghosted(phi);
-    field.xi_hat = ghosted(xi_hat);
-    field.psi.reinit(owned, relevant, communicator);
+    field.phi      = ghosted(phi);
+    field.xi_hat   = ghosted(xi_hat);
     field.psi      = solutions.at(Potential::psi);
     field.phi_fast = ghosted(phi_fast);
     return field;

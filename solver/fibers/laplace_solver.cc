@@ -46,6 +46,7 @@ namespace solver::fibers
            dealii::ExcMessage("LaplaceSolver needs scalar Q1 dofs"));
     dealii::DoFTools::extract_locally_relevant_dofs(dof_handler,
                                                     locally_relevant_);
+    ghosted_layout_.reinit(locally_owned_, locally_relevant_, communicator_);
     dealii::DoFTools::map_dofs_to_support_points(dealii::MappingQ1<3>(),
                                                  dof_handler,
                                                  support_points_);
@@ -149,10 +150,10 @@ namespace solver::fibers
       }
     held.compress(dealii::VectorOperation::insert);
     value.compress(dealii::VectorOperation::insert);
-    Vector held_ghosted(locally_owned_, locally_relevant_, communicator_);
-    Vector value_ghosted(locally_owned_, locally_relevant_, communicator_);
-    held_ghosted  = held;
-    value_ghosted = value;
+    Vector held_ghosted  = ghosted_vector();
+    Vector value_ghosted = ghosted_vector();
+    held_ghosted         = held;
+    value_ghosted        = value;
 
     dealii::AffineConstraints<double> constraints(locally_relevant_);
     for (const global_dof_index dof : locally_relevant_)
@@ -212,10 +213,19 @@ namespace solver::fibers
     cg.solve(matrix, solution, rhs, amg);
     constraints.distribute(solution);
 
-    Solution result{Vector(locally_owned_, locally_relevant_, communicator_),
-                    control.last_step()};
+    Solution result{ghosted_vector(), control.last_step()};
     result.values = solution;
     return result;
+  }
+
+  LaplaceSolver::Vector
+  LaplaceSolver::ghosted_vector() const
+  {
+    // deal.II's reinit from a vector copies its Epetra map, and Epetra's
+    // maps share their data (reference counted).
+    Vector vector;
+    vector.reinit(ghosted_layout_);
+    return vector;
   }
 
   LaplaceSolver::NodalProjection
@@ -271,8 +281,8 @@ namespace solver::fibers
       for (const global_dof_index dof : locally_owned_)
         owned[dof] /= lumped_mass_[dof];
       owned.compress(dealii::VectorOperation::insert);
-      Vector ghosted(locally_owned_, locally_relevant_, communicator_);
-      ghosted = owned;
+      Vector ghosted = ghosted_vector();
+      ghosted        = owned;
       return ghosted;
     };
     result.average = finish(average);

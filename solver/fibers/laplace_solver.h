@@ -92,6 +92,13 @@ namespace solver::fibers
     NodalProjection
     project_to_nodes(const Vector &ghosted_solution) const;
 
+    /// A zero vector, ghosted on the locally relevant dofs. All of them
+    /// share one Epetra map: a ghosted map of its own would cost about 40
+    /// bytes per relevant dof (its global indices, their hash table, its
+    /// directory; docs/performance.md, "Memory").
+    Vector
+    ghosted_vector() const;
+
     const dealii::IndexSet &
     locally_owned_dofs() const
     {
@@ -118,6 +125,7 @@ namespace solver::fibers
     MPI_Comm                                          communicator_;
     dealii::IndexSet                                  locally_owned_;
     dealii::IndexSet                                  locally_relevant_;
+    Vector ghosted_layout_; ///< the map every ghosted_vector() shares
     std::map<dealii::types::global_dof_index, dealii::Point<3>> support_points_;
     Vector lumped_mass_; ///< \f$\int\varphi_i\,dx\f$, owned dofs
   };
