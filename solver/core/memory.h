@@ -31,7 +31,8 @@ namespace solver::core
   std::size_t
   heap_in_use_bytes();
 
-  /// With HEARTLOOP_MEMORY_LOG set in the environment, rank 0 prints one
+  /// With HEARTLOOP_MEMORY_LOG set in the environment of every rank
+  /// (mpirun -x HEARTLOOP_MEMORY_LOG), rank 0 prints one
   /// line "memory <what>: resident a b ... GB, heap c d ... GB" with every
   /// rank's figures (collective). How the set-up's memory was itemized
   /// (docs/performance.md); silent otherwise.

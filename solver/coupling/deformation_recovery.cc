@@ -87,7 +87,7 @@ namespace solver::coupling
 
     dealii::IndexSet ep_relevant;
     dealii::DoFTools::extract_locally_relevant_dofs(ep, ep_relevant);
-    // One Epetra map for the nine (one of its own costs about 40 bytes per
+    // One Epetra map for the nine (one of its own costs 30-70 bytes per
     // relevant dof).
     ep_gradient_[0].reinit(ep_owned, ep_relevant, ep.get_communicator());
     for (unsigned i = 1; i < ep_gradient_.size(); ++i)

@@ -319,8 +319,13 @@ namespace solver::ep
     activation_owned_.reinit(locally_owned_, communicator_);
     rhs_.reinit(locally_owned_, communicator_);
     work_.reinit(locally_owned_, communicator_);
+    AssertThrow(static_cast<unsigned>(
+                  fibers.f0[0].trilinos_vector().Map().NumMyElements()) ==
+                  locally_relevant_.n_elements(),
+                dealii::ExcMessage("the fiber field must be ghosted on the "
+                                   "locally relevant dofs of its DoFHandler"));
     // The fibers' layout, whose Epetra map the ghosted vectors share (one
-    // of its own costs about 40 bytes per relevant dof).
+    // of its own costs 30-70 bytes per relevant dof).
     potential_ghosted_.reinit(fibers.f0[0]);
     calcium_ghosted_.reinit(fibers.f0[0]);
     activation_ghosted_.reinit(fibers.f0[0]);

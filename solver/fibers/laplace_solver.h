@@ -93,9 +93,9 @@ namespace solver::fibers
     project_to_nodes(const Vector &ghosted_solution) const;
 
     /// A zero vector, ghosted on the locally relevant dofs. All of them
-    /// share one Epetra map: a ghosted map of its own would cost about 40
+    /// share one Epetra map: a ghosted map of its own would cost 30-70
     /// bytes per relevant dof (its global indices, their hash table, its
-    /// directory; docs/performance.md, "Memory").
+    /// directory; docs/performance.md, "Memory, itemized").
     Vector
     ghosted_vector() const;
 

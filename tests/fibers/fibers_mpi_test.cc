@@ -1,6 +1,7 @@
 // Rank independence: the fiber field on all ranks of MPI_COMM_WORLD (run
 // with mpirun -np 2) equals the one each rank computes alone on
-// MPI_COMM_SELF, compared through coordinate-weighted nodal sums.
+// MPI_COMM_SELF, compared through coordinate-weighted nodal sums. Its
+// ghosted vectors share one Epetra map.
 #include "solver/fibers/fiber_generator.h"
 #include "solver/fibers/laplace_solver.h"
 #include "tests/fibers/coarse_mesh.h"
@@ -86,6 +87,29 @@ namespace solver::fibers
                       alone.values[i],
                       1e-8 * std::abs(alone.values[i]))
             << "checksum " << i;
+      }
+  }
+
+  TEST(FibersRankIndependence, EveryGhostedVectorSharesOneMap)
+  {
+    dealii::parallel::distributed::Triangulation<3> mesh(MPI_COMM_WORLD);
+    testing::create_coarse_mesh(mesh);
+    const FiberField field =
+      FiberGenerator(mesh, testing::default_fiber_parameters(Method::drbm))
+        .generate();
+    const auto *layout = field.f0[0].trilinos_vector().Map().DataPtr();
+    std::vector<const FiberField::Vector *> vectors{&field.phi,
+                                                    &field.psi,
+                                                    &field.xi_hat,
+                                                    &field.phi_fast};
+    for (unsigned d = 0; d < 3; ++d)
+      for (const auto *direction :
+           {&field.f0[d], &field.s0[d], &field.n0[d], &field.transmural[d]})
+        vectors.push_back(direction);
+    for (const FiberField::Vector *vector : vectors)
+      {
+        EXPECT_EQ(vector->trilinos_vector().Map().DataPtr(), layout);
+        EXPECT_EQ(vector->size(), field.dof_handler->n_dofs());
       }
   }
 } // namespace solver::fibers
