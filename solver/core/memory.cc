@@ -79,20 +79,21 @@ namespace solver::core
     MPI_Gather(mine, 2, MPI_DOUBLE, all.data(), 2, MPI_DOUBLE, 0, communicator);
     if (rank != 0)
       return;
-    std::string line = std::string("memory ") + what + ": resident";
-    char        number[32];
-    for (int r = 0; r < size; ++r)
-      {
-        std::snprintf(number, sizeof number, " %.3f", all[2 * r]);
-        line += number;
-      }
-    line += " GB, heap";
-    for (int r = 0; r < size; ++r)
-      {
-        std::snprintf(number, sizeof number, " %.3f", all[2 * r + 1]);
-        line += number;
-      }
-    std::printf("%s GB\n", line.c_str());
+    // Entry @p which (0 resident, 1 heap) of every rank, in GB.
+    const auto every_rank = [&](const unsigned which) {
+      std::string numbers;
+      char        number[32];
+      for (int r = 0; r < size; ++r)
+        {
+          std::snprintf(number, sizeof number, " %.3f", all[2 * r + which]);
+          numbers += number;
+        }
+      return numbers;
+    };
+    std::printf("memory %s: resident%s GB, heap%s GB\n",
+                what,
+                every_rank(0).c_str(),
+                every_rank(1).c_str());
     std::fflush(stdout);
   }
 } // namespace solver::core
