@@ -73,6 +73,9 @@ add_library(heartloop_io STATIC solver/io/atomic_file.cc solver/io/binary_archiv
                                solver/io/vtk_array_types.cc solver/io/vtk_messages.cc solver/io/vtu_surface_reader.cc)
 heartloop_setup_plain_target(heartloop_io)
 target_link_libraries(heartloop_io PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser)
+# The VTUs of distributed fields written by all ranks (MPI-IO, deal.II).
+add_library(heartloop_io_parallel STATIC solver/io/nodal_vtu.cc)
+heartloop_setup_dealii_target(heartloop_io_parallel)
 
 # TTP06 ionic model (no deal.II). The many-cell kernel alone is built for the
 # host's SIMD width; -fno-math-errno lets it call libmvec's vector exp/log.
@@ -166,7 +169,7 @@ add_library(heartloop_ep STATIC
   solver/ep/monodomain_solver.cc
   solver/ep/prepaced_cell.cc)
 heartloop_setup_dealii_target(heartloop_ep)
-target_link_libraries(heartloop_ep heartloop_ionic heartloop_numerics heartloop_fibers heartloop_geometry heartloop_core)
+target_link_libraries(heartloop_ep heartloop_ionic heartloop_io_parallel heartloop_numerics heartloop_fibers heartloop_geometry heartloop_core)
 
 # Land et al. 2015 mechanics benchmark: beam and ellipsoid meshes, fibers, probes.
 # The benchmark driver (land2015_benchmark.cc) runs the mechanics solver.

@@ -192,6 +192,14 @@ set_tests_properties(land2015_benchmark.two_ranks PROPERTIES LABELS "unit;mpi"
 heartloop_unit_test(io_tests
   SOURCES io/surface_vtu_test.cc
   LIBRARIES heartloop_io)
+# The nodal VTU of distributed fields against deal.II's DataOut, 1 and 2 ranks.
+heartloop_unit_test(io_mpi_tests MPI
+  SOURCES io/nodal_vtu_test.cc
+  LIBRARIES heartloop_io_parallel heartloop_io)
+add_test(NAME io_mpi.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:io_mpi_tests>)
+set_tests_properties(io_mpi.two_ranks PROPERTIES LABELS "unit;mpi"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Saved states and run folders written and read back (app/outputs).
 heartloop_unit_test(outputs_tests DEALII ON

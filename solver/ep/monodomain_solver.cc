@@ -9,7 +9,7 @@
 #include "solver/core/units.h"
 #include "solver/ep/ttp06_kernel.h"
 #include "solver/geometry/boundary_ids.h"
-#include "solver/io/parallel_vtu.h"
+#include "solver/io/nodal_vtu.h"
 #include "solver/io/vector_archive.h"
 
 #include <deal.II/base/mpi.h>
@@ -22,7 +22,6 @@
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
-#include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
@@ -576,13 +575,11 @@ namespace solver::ep
   void
   MonodomainSolver::write_vtu(const std::string &path) const
   {
-    dealii::DataOut<3> data_out;
-    data_out.attach_dof_handler(*dof_handler_);
-    data_out.add_data_vector(potential(), "transmembrane_potential");
-    data_out.add_data_vector(calcium(), "calcium");
-    data_out.add_data_vector(activation_time(), "activation_time");
-    data_out.build_patches();
-    io::write_vtu_atomically(data_out, path, communicator_);
+    io::write_nodal_vtu(*dof_handler_,
+                        {{"transmembrane_potential", &potential()},
+                         {"calcium", &calcium()},
+                         {"activation_time", &activation_time()}},
+                        path);
   }
 
   void

@@ -230,7 +230,8 @@ namespace solver::ep
     }
 
     /// Writes u [mV], Ca_i [mM] and the activation time [ms] to @p path
-    /// (one .vtu written by all ranks, write_vtu_in_parallel). Collective.
+    /// (one .vtu written by all ranks, each node once per rank:
+    /// io::write_nodal_vtu). Collective.
     void
     write_vtu(const std::string &path) const;
 
