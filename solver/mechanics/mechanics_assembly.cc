@@ -289,11 +289,14 @@ namespace solver::mechanics
     CellScratch      scratch(*mapping_, fe_, parameters_.degree);
     CellContribution contribution(scratch.n_dofs);
     bool             admissible = true;
+    if (cache_cell_values_ && reference_cell_values_.empty())
+      cache_reference_cell_values(scratch);
     for (const auto &cell : dof_handler_.active_cell_iterators())
       {
         if (!cell->is_locally_owned())
           continue;
-        scratch.fe_values.reinit(cell);
+        if (reference_cell_values_.empty())
+          scratch.fe_values.reinit(cell);
         cell->get_dof_indices(contribution.dof_indices);
         cell->get_dof_values(u, scratch.local_u.begin(), scratch.local_u.end());
         if (flags.dynamic)
@@ -368,22 +371,29 @@ namespace solver::mechanics
     const dealii::FEValues<3> &fe_values  = scratch.fe_values;
     CellTangent               &tangent    = scratch.tangent;
     const unsigned             n          = tangent.n_nodes();
-    double *const              gradients  = scratch.gradients.data();
-    double *const              values     = scratch.values.data();
+    const bool                 cached     = !reference_cell_values_.empty();
     bool                       admissible = true;
     tangent.reset();
     for (unsigned q = 0; q < scratch.quadrature.size(); ++q)
       {
         const unsigned index = quadrature_index(cell, q);
-        const double   dx    = fe_values.JxW(q);
-        // grad N_I, component-major, and F = I + sum_I d_I (x) grad N_I.
-        for (unsigned I = 0; I < n; ++I)
-          {
-            const Tensor<1, 3> &grad =
-              fe_values.shape_grad(tangent.dof(I, 0), q);
-            for (unsigned m = 0; m < 3; ++m)
-              gradients[m * n + I] = grad[m];
-          }
+        // JxW, grad N_I (component-major) and N_I: kept, or evaluated now.
+        const double *point =
+          cached ? &reference_cell_values_[index * (1 + 4 * n)] : nullptr;
+        const double  dx        = cached ? point[0] : fe_values.JxW(q);
+        const double *gradients = cached ? point + 1 : scratch.gradients.data();
+        const double *values =
+          cached ? point + 1 + 3 * n : scratch.values.data();
+        if (!cached)
+          for (unsigned I = 0; I < n; ++I)
+            {
+              const Tensor<1, 3> &grad =
+                fe_values.shape_grad(tangent.dof(I, 0), q);
+              for (unsigned m = 0; m < 3; ++m)
+                scratch.gradients[m * n + I] = grad[m];
+              scratch.values[I] = fe_values.shape_value(tangent.dof(I, 0), q);
+            }
+        // F = I + sum_I d_I (x) grad N_I.
         Tensor<2, 3> F = dealii::unit_symmetric_tensor<3>();
         for (unsigned a = 0; a < 3; ++a)
           for (unsigned m = 0; m < 3; ++m)
@@ -422,8 +432,6 @@ namespace solver::mechanics
         // Inertia rho_s/dt^2 M (d^{n+1} - 2 d^n + d^{n-1}) of eq. (8).
         if (!data.flags.dynamic)
           continue;
-        for (unsigned I = 0; I < n; ++I)
-          values[I] = fe_values.shape_value(tangent.dof(I, 0), q);
         Tensor<1, 3> acceleration;
         for (unsigned a = 0; a < 3; ++a)
           for (unsigned I = 0; I < n; ++I)
@@ -445,6 +453,38 @@ namespace solver::mechanics
     if (data.flags.tangent)
       tangent.add_to(contribution.matrix);
     return admissible;
+  }
+
+  void
+  MechanicsSolver::cache_reference_cell_values(CellScratch &scratch)
+  {
+    // Q1: 33 doubles per point, 2.1 kB per cell; Q2: 27 points of 109.
+    constexpr std::size_t max_cached_cell_values_bytes = std::size_t(512) << 20;
+    const unsigned        n      = scratch.tangent.n_nodes();
+    const std::size_t     stride = 1 + 4 * n;
+    const std::size_t     size   = xi_hat_.size() * stride;
+    if (size * sizeof(double) > max_cached_cell_values_bytes)
+      return;
+    reference_cell_values_.resize(size);
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          scratch.fe_values.reinit(cell);
+          for (unsigned q = 0; q < scratch.quadrature.size(); ++q)
+            {
+              double *point =
+                &reference_cell_values_[quadrature_index(cell, q) * stride];
+              point[0] = scratch.fe_values.JxW(q);
+              for (unsigned I = 0; I < n; ++I)
+                {
+                  const unsigned      i    = scratch.tangent.dof(I, 0);
+                  const Tensor<1, 3> &grad = scratch.fe_values.shape_grad(i, q);
+                  for (unsigned m = 0; m < 3; ++m)
+                    point[1 + m * n + I] = grad[m];
+                  point[1 + 3 * n + I] = scratch.fe_values.shape_value(i, q);
+                }
+            }
+        }
   }
 
   void

@@ -349,6 +349,16 @@ namespace solver::mechanics
     write_vtu(const std::string        &path,
               const fibers::FiberField *fibers = nullptr) const;
 
+    /// Whether the assembly keeps the shape gradients and JxW of Omega_0
+    /// (the default) or evaluates them with FEValues at every assembly (the
+    /// reference path, for the tests). Results equal to round-off.
+    void
+    cache_cell_values(const bool cache)
+    {
+      cache_cell_values_ = cache;
+      reference_cell_values_.clear();
+    }
+
     /// Index of quadrature point @p q of a locally owned cell.
     unsigned
     quadrature_index(
@@ -395,6 +405,10 @@ namespace solver::mechanics
                           const AssemblyData &data,
                           CellScratch        &scratch,
                           CellContribution   &contribution) const;
+
+    /// Fills reference_cell_values_ (if cached and within the bound).
+    void
+    cache_reference_cell_values(CellScratch &scratch);
 
     /// Springs and dashpots on an epicardial face (eq. (Mec2)).
     void
@@ -486,6 +500,13 @@ namespace solver::mechanics
     std::vector<MaterialFrame> frames_;
     std::vector<double>        xi_hat_;
     std::vector<double>        active_tension_;
+    /// At each owned quadrature point of Omega_0: JxW, then grad N_I
+    /// (component-major), then N_I of the cell's nodes; filled at the first
+    /// assembly, as the mesh does not move in a solver's life (the mapping's
+    /// work, done once). Empty: FEValues at every assembly (above
+    /// max_cached_cell_values_bytes, or cache_cell_values(false)).
+    std::vector<double> reference_cell_values_;
+    bool                cache_cell_values_ = true;
     /// Weight w at the quadrature points of each base face, keyed by
     /// active_cell_index * 6 + face number.
     std::map<unsigned, std::vector<double>> base_weights_;

@@ -64,6 +64,21 @@ namespace
     return p;
   }
 
+  // x = 0 is the base, z = 0 the "LV", z = L the "RV", y = 0 epicardium.
+  const MechanicsBoundaries box_boundaries{{}, {2}, {4}, {5}, {0}};
+
+  /// Tilted fibers, xi_hat across y, both pressures and an active tension.
+  void
+  load(MechanicsSolver &solver)
+  {
+    solver.set_material_frames(tilted_frame, [](const Point<3> &x) {
+      return 0.5 + 30 * x[1];
+    });
+    solver.set_pressures(2e3, 7e2);
+    for (double &T : solver.active_tension())
+      T = 5e4;
+  }
+
   class TangentTest
       : public ::testing::TestWithParam<std::tuple<unsigned, bool>>
   {
@@ -76,14 +91,8 @@ namespace
     make_box(tria, 2, true);
     MechanicsParameters p = test_parameters(degree);
     p.quasi_static        = !dynamic;
-    // x = 0 is the base, z = 0 the "LV", z = L the "RV", y = 0 epicardium.
-    MechanicsSolver solver(p, tria, {{}, {2}, {4}, {5}, {0}});
-    solver.set_material_frames(tilted_frame, [](const Point<3> &x) {
-      return 0.5 + 30 * x[1];
-    });
-    solver.set_pressures(2e3, 7e2);
-    for (double &T : solver.active_tension())
-      T = 5e4;
+    MechanicsSolver solver(p, tria, box_boundaries);
+    load(solver);
     if (dynamic)
       {
         // A nonzero history, so that inertia and dashpots are exercised.
@@ -233,6 +242,61 @@ namespace
 
   INSTANTIATE_TEST_SUITE_P(Degrees,
                            FastVolumeAssemblyTest,
+                           ::testing::Values(1u, 2u));
+
+  class CachedCellValuesTest : public ::testing::TestWithParam<unsigned>
+  {
+  };
+
+  TEST_P(CachedCellValuesTest, GiveTheSystemOfFEValuesBitForBit)
+  {
+    // The shape gradients and JxW of Omega_0 kept from the first assembly
+    // against FEValues at every assembly: the same doubles, so the same
+    // residual, pressure loads and tangent, with every boundary term and
+    // the inertia, at two states (the second assembly uses the kept ones).
+    const unsigned                                  degree = GetParam();
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    make_box(tria, 2, true);
+    MechanicsParameters p = test_parameters(degree);
+    p.quasi_static        = false;
+    std::array<std::unique_ptr<MechanicsSolver>, 2> solvers;
+    for (const bool cache : {true, false})
+      {
+        auto &solver = solvers[cache ? 0 : 1];
+        solver = std::make_unique<MechanicsSolver>(p, tria, box_boundaries);
+        solver->cache_cell_values(cache);
+        load(*solver);
+        solver->set_displacement(interpolate(*solver, WavyDisplacement()));
+        solver->begin_step(1e-3);
+      }
+    const MechanicsSolver::Vector direction =
+      interpolate_owned(*solvers[0], CosineField());
+    for (const double scale : {1.0, 0.5})
+      {
+        MechanicsSolver::Vector u_owned =
+          interpolate_owned(*solvers[0], WavyDisplacement());
+        u_owned *= scale;
+        const MechanicsSolver::Vector u = ghosted(*solvers[0], u_owned);
+        std::array<MechanicsSolver::Vector, 2> residual, load, Kd;
+        for (unsigned s = 0; s < 2; ++s)
+          {
+            ASSERT_TRUE(solvers[s]->assemble_system(u, true));
+            residual[s] = solvers[s]->residual();
+            load[s]     = solvers[s]->pressure_load(0);
+            Kd[s]       = solvers[s]->tangent_times(u, direction, true);
+          }
+        for (auto *pair : {&residual, &load, &Kd})
+          {
+            (*pair)[0].add(-1, (*pair)[1]);
+            EXPECT_EQ((*pair)[0].linfty_norm(), 0.0)
+              << "degree " << degree << " scale " << scale;
+            EXPECT_GT((*pair)[1].linfty_norm(), 0.0);
+          }
+      }
+  }
+
+  INSTANTIATE_TEST_SUITE_P(Degrees,
+                           CachedCellValuesTest,
                            ::testing::Values(1u, 2u));
 
   TEST(MechanicsSolver, FrozenBaseTangentMissesOnlyTheGlobalPart)
