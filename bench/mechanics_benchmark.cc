@@ -77,21 +77,29 @@ namespace
     return box;
   }
 
-  /// One point's stress tangent added to a Q1 or Q2 cell's node blocks.
+  /// A whole cell's stress tangent, Q1 or Q2: every quadrature point's
+  /// A added, the node blocks summed and copied into the cell matrix.
   void
   cell_tangent_stress(benchmark::State &state)
   {
-    const dealii::FESystem<3> fe(dealii::FE_Q<3>(state.range(0)), 3);
+    const unsigned            degree = state.range(0);
+    const dealii::FESystem<3> fe(dealii::FE_Q<3>(degree), 3);
     CellTangent               tangent(fe);
+    const unsigned            n_points = std::pow(degree + 1, 3);
     std::vector<double>       gradients(3 * tangent.n_nodes());
     for (unsigned i = 0; i < gradients.size(); ++i)
       gradients[i] = std::sin(1.0 + i);
     dealii::Tensor<4, 3> A;
     for (unsigned i = 0; i < 81; ++i) // symmetric in (ij) <-> (kl)
       A.begin_raw()[i] = std::cos(0.3 * (i / 9) * (i % 9));
+    dealii::FullMatrix<double> matrix(fe.n_dofs_per_cell(),
+                                      fe.n_dofs_per_cell());
     for (auto _ : state)
       {
-        tangent.add_stress(A, gradients.data(), 0.125);
+        tangent.reset();
+        for (unsigned q = 0; q < n_points; ++q)
+          tangent.add_stress(A, gradients.data(), 0.125);
+        tangent.add_to(matrix);
         benchmark::ClobberMemory();
       }
     state.SetItemsProcessed(state.iterations());
