@@ -291,6 +291,15 @@ namespace solver::mechanics
     bool             admissible = true;
     if (cache_cell_values_ && reference_cell_values_.empty())
       cache_reference_cell_values(scratch);
+    // The three ghosted vectors share the layout of the kept local indices
+    // (SameAs: collective, and cheap when the maps share their data).
+    const auto &layout = displacement_.trilinos_vector().Map();
+    const bool  gather =
+      !cell_local_dofs_.empty() && u.trilinos_vector().Map().SameAs(layout) &&
+      old_displacement_.trilinos_vector().Map().SameAs(layout);
+    const double *const u_values     = u.trilinos_vector()[0];
+    const double *const old_values   = displacement_.trilinos_vector()[0];
+    const double *const older_values = old_displacement_.trilinos_vector()[0];
     for (const auto &cell : dof_handler_.active_cell_iterators())
       {
         if (!cell->is_locally_owned())
@@ -298,15 +307,36 @@ namespace solver::mechanics
         if (reference_cell_values_.empty())
           scratch.fe_values.reinit(cell);
         cell->get_dof_indices(contribution.dof_indices);
-        cell->get_dof_values(u, scratch.local_u.begin(), scratch.local_u.end());
-        if (flags.dynamic)
+        if (gather)
           {
-            cell->get_dof_values(displacement_,
-                                 scratch.local_old.begin(),
-                                 scratch.local_old.end());
-            cell->get_dof_values(old_displacement_,
-                                 scratch.local_older.begin(),
-                                 scratch.local_older.end());
+            // The cell's entries of the ghosted vectors by their local
+            // indices, found once (get_dof_values searches each global one).
+            const int *local =
+              &cell_local_dofs_[quadrature_index(cell, 0) /
+                                scratch.quadrature.size() * scratch.n_dofs];
+            for (unsigned i = 0; i < scratch.n_dofs; ++i)
+              scratch.local_u[i] = u_values[local[i]];
+            if (flags.dynamic)
+              for (unsigned i = 0; i < scratch.n_dofs; ++i)
+                {
+                  scratch.local_old[i]   = old_values[local[i]];
+                  scratch.local_older[i] = older_values[local[i]];
+                }
+          }
+        else
+          {
+            cell->get_dof_values(u,
+                                 scratch.local_u.begin(),
+                                 scratch.local_u.end());
+            if (flags.dynamic)
+              {
+                cell->get_dof_values(displacement_,
+                                     scratch.local_old.begin(),
+                                     scratch.local_old.end());
+                cell->get_dof_values(old_displacement_,
+                                     scratch.local_older.begin(),
+                                     scratch.local_older.end());
+              }
           }
         contribution.reset();
         admissible &= assemble_volume_terms(cell, data, scratch, contribution);
@@ -466,9 +496,21 @@ namespace solver::mechanics
     if (size * sizeof(double) > max_cached_cell_values_bytes)
       return;
     reference_cell_values_.resize(size);
+    // The cells' dofs as local indices of the ghosted displacement's map.
+    const auto &layout = displacement_.trilinos_vector().Map();
+    cell_local_dofs_.resize(xi_hat_.size() / scratch.quadrature.size() *
+                            scratch.n_dofs);
+    std::vector<dealii::types::global_dof_index> dofs(scratch.n_dofs);
     for (const auto &cell : dof_handler_.active_cell_iterators())
       if (cell->is_locally_owned())
         {
+          cell->get_dof_indices(dofs);
+          int *local =
+            &cell_local_dofs_[quadrature_index(cell, 0) /
+                              scratch.quadrature.size() * scratch.n_dofs];
+          for (unsigned i = 0; i < scratch.n_dofs; ++i)
+            local[i] = layout.LID(
+              static_cast<dealii::TrilinosWrappers::types::int_type>(dofs[i]));
           scratch.fe_values.reinit(cell);
           for (unsigned q = 0; q < scratch.quadrature.size(); ++q)
             {

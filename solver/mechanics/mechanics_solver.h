@@ -357,6 +357,7 @@ namespace solver::mechanics
     {
       cache_cell_values_ = cache;
       reference_cell_values_.clear();
+      cell_local_dofs_.clear();
     }
 
     /// Index of quadrature point @p q of a locally owned cell.
@@ -506,7 +507,10 @@ namespace solver::mechanics
     /// work, done once). Empty: FEValues at every assembly (above
     /// max_cached_cell_values_bytes, or cache_cell_values(false)).
     std::vector<double> reference_cell_values_;
-    bool                cache_cell_values_ = true;
+    /// Per owned cell (in quadrature_index order), its dofs as local
+    /// indices of the ghosted displacement's map; kept with the above.
+    std::vector<int> cell_local_dofs_;
+    bool             cache_cell_values_ = true;
     /// Weight w at the quadrature points of each base face, keyed by
     /// active_cell_index * 6 + face number.
     std::map<unsigned, std::vector<double>> base_weights_;
