@@ -16,9 +16,12 @@
 #include "solver/mechanics/mechanics_solver.h"
 
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
+
+#include <Epetra_BlockMap.h>
 
 #include <cmath>
 
@@ -291,12 +294,15 @@ namespace solver::mechanics
     bool             admissible = true;
     if (cache_cell_values_ && reference_cell_values_.empty())
       cache_reference_cell_values(scratch);
-    // The three ghosted vectors share the layout of the kept local indices
-    // (SameAs: collective, and cheap when the maps share their data).
-    const auto &layout = displacement_.trilinos_vector().Map();
-    const bool  gather =
-      !cell_local_dofs_.empty() && u.trilinos_vector().Map().SameAs(layout) &&
-      old_displacement_.trilinos_vector().Map().SameAs(layout);
+    // The kept local indices hold for the three ghosted vectors if they
+    // have the layout the indices were found in (SameAs: collective, and
+    // cheap when the maps share their data).
+    const bool gather =
+      cell_local_dofs_layout_ &&
+      u.trilinos_vector().Map().SameAs(*cell_local_dofs_layout_) &&
+      displacement_.trilinos_vector().Map().SameAs(*cell_local_dofs_layout_) &&
+      old_displacement_.trilinos_vector().Map().SameAs(
+        *cell_local_dofs_layout_);
     const double *const u_values     = u.trilinos_vector()[0];
     const double *const old_values   = displacement_.trilinos_vector()[0];
     const double *const older_values = old_displacement_.trilinos_vector()[0];
@@ -311,9 +317,7 @@ namespace solver::mechanics
           {
             // The cell's entries of the ghosted vectors by their local
             // indices, found once (get_dof_values searches each global one).
-            const int *local =
-              &cell_local_dofs_[quadrature_index(cell, 0) /
-                                scratch.quadrature.size() * scratch.n_dofs];
+            const int *local = local_dofs(cell);
             for (unsigned i = 0; i < scratch.n_dofs; ++i)
               scratch.local_u[i] = u_values[local[i]];
             if (flags.dynamic)
@@ -485,6 +489,15 @@ namespace solver::mechanics
     return admissible;
   }
 
+  int *
+  MechanicsSolver::local_dofs(const CellIterator &cell)
+  {
+    // quadrature_index() counts (degree + 1)^3 points per owned cell.
+    const unsigned n_points = dealii::Utilities::pow(parameters_.degree + 1, 3);
+    return &cell_local_dofs_[quadrature_index(cell, 0) / n_points *
+                             fe_.n_dofs_per_cell()];
+  }
+
   void
   MechanicsSolver::cache_reference_cell_values(CellScratch &scratch)
   {
@@ -497,7 +510,8 @@ namespace solver::mechanics
       return;
     reference_cell_values_.resize(size);
     // The cells' dofs as local indices of the ghosted displacement's map.
-    const auto &layout = displacement_.trilinos_vector().Map();
+    const auto &layout      = displacement_.trilinos_vector().Map();
+    cell_local_dofs_layout_ = std::make_unique<Epetra_BlockMap>(layout);
     cell_local_dofs_.resize(xi_hat_.size() / scratch.quadrature.size() *
                             scratch.n_dofs);
     std::vector<dealii::types::global_dof_index> dofs(scratch.n_dofs);
@@ -505,9 +519,7 @@ namespace solver::mechanics
       if (cell->is_locally_owned())
         {
           cell->get_dof_indices(dofs);
-          int *local =
-            &cell_local_dofs_[quadrature_index(cell, 0) /
-                              scratch.quadrature.size() * scratch.n_dofs];
+          int *local = local_dofs(cell);
           for (unsigned i = 0; i < scratch.n_dofs; ++i)
             local[i] = layout.LID(
               static_cast<dealii::TrilinosWrappers::types::int_type>(dofs[i]));

@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+class Epetra_BlockMap;
 class Epetra_MultiVector;
 
 namespace solver::fibers
@@ -349,15 +350,17 @@ namespace solver::mechanics
     write_vtu(const std::string        &path,
               const fibers::FiberField *fibers = nullptr) const;
 
-    /// Whether the assembly keeps the shape gradients and JxW of Omega_0
-    /// (the default) or evaluates them with FEValues at every assembly (the
-    /// reference path, for the tests). Results equal to round-off.
+    /// Whether the assembly keeps the shape values and JxW of Omega_0 and
+    /// the cells' local dof indices (the default), or evaluates them with
+    /// FEValues and get_dof_values at every assembly (the reference path,
+    /// for the tests). The same results, bit for bit.
     void
     cache_cell_values(const bool cache)
     {
       cache_cell_values_ = cache;
       reference_cell_values_.clear();
       cell_local_dofs_.clear();
+      cell_local_dofs_layout_.reset();
     }
 
     /// Index of quadrature point @p q of a locally owned cell.
@@ -407,9 +410,14 @@ namespace solver::mechanics
                           CellScratch        &scratch,
                           CellContribution   &contribution) const;
 
-    /// Fills reference_cell_values_ (if cached and within the bound).
+    /// Fills reference_cell_values_ and cell_local_dofs_ (if cached and
+    /// within the bound).
     void
     cache_reference_cell_values(CellScratch &scratch);
+
+    /// The kept local dof indices of the locally owned @p cell.
+    int *
+    local_dofs(const CellIterator &cell);
 
     /// Springs and dashpots on an epicardial face (eq. (Mec2)).
     void
@@ -510,7 +518,9 @@ namespace solver::mechanics
     /// Per owned cell (in quadrature_index order), its dofs as local
     /// indices of the ghosted displacement's map; kept with the above.
     std::vector<int> cell_local_dofs_;
-    bool             cache_cell_values_ = true;
+    /// The map those indices are of (shared with the vector's).
+    std::unique_ptr<Epetra_BlockMap> cell_local_dofs_layout_;
+    bool                             cache_cell_values_ = true;
     /// Weight w at the quadrature points of each base face, keyed by
     /// active_cell_index * 6 + face number.
     std::map<unsigned, std::vector<double>> base_weights_;
