@@ -246,6 +246,7 @@ add_library(heartloop_verification STATIC
   solver/verification/hemispherical_shell.cc
   solver/verification/land2015_problems.cc
   solver/verification/land2015_benchmark.cc
+  solver/verification/mapped_shell_manifold.cc
   solver/verification/arostica2025_problem.cc
   solver/verification/arostica2025_benchmark.cc)
 heartloop_setup_dealii_target(heartloop_verification)

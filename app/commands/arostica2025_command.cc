@@ -51,19 +51,30 @@ namespace app
       return text;
     }
 
+    /// "_g1" for a geometry of another degree than the default 2 (a
+    /// trilinear study does not overwrite the curved one's files).
+    std::string
+    geometry_suffix(const Arostica2025Options &options)
+    {
+      return options.mapping_degree == 2
+               ? ""
+               : "_g" + std::to_string(options.mapping_degree);
+    }
+
     /// The plot of a step next to the report: arostica2025_step1.png, with
     /// _q2 for quadratic elements (a Q2 study does not overwrite Q1's).
     std::string
-    plot_name(const std::string &step, const unsigned degree)
+    plot_name(const std::string &step, const Arostica2025Options &options)
     {
-      return "arostica2025_step" + step + (degree == 1 ? "" : "_q2") + ".png";
+      return "arostica2025_step" + step + (options.degree == 1 ? "" : "_q2") +
+             geometry_suffix(options) + ".png";
     }
 
     std::string
-    run_name(const Run &run, const unsigned degree)
+    run_name(const Run &run, const Arostica2025Options &options)
     {
       return "step" + run.step.name + "_r" + std::to_string(run.refinement) +
-             "_q" + std::to_string(degree);
+             "_q" + std::to_string(options.degree) + geometry_suffix(options);
     }
 
     void
@@ -96,12 +107,16 @@ namespace app
 
     /// u_x, u_y, u_z at p0 and p1 against time [mm, s].
     void
-    write_plot(const Run &run, const unsigned degree, const fs::path &file)
+    write_plot(const Run                 &run,
+               const Arostica2025Options &options,
+               const fs::path            &file)
     {
       render::Figure figure;
       figure.title = "Arostica 2025 Step " + run.step.name +
-                     ": displacement at p0 and p1, Q" + std::to_string(degree) +
-                     ", r = " + std::to_string(run.refinement);
+                     ": displacement at p0 and p1, Q" +
+                     std::to_string(options.degree) + " on a degree-" +
+                     std::to_string(options.mapping_degree) +
+                     " geometry, r = " + std::to_string(run.refinement);
       figure.x_axis.label = "t [s]";
       figure.y_axis.label = "u [mm]";
       // p0 in dark colours, p1 in their light counterparts.
@@ -172,8 +187,10 @@ namespace app
             "0.4), Δt = "
          << format(options.time_step * 1e3, "%g")
          << " ms, T = " << format(options.end_time, "%g") << " s, Q"
-         << options.degree
-         << ", the hexahedral ellipsoid of 5 · 8^r cells. Nothing is tuned "
+         << options.degree << " elements on a geometry of degree "
+         << options.mapping_degree
+         << " (1: trilinear; 2: the surfaces interpolated quadratically), "
+            "the hexahedral ellipsoid of 5 · 8^r cells. Nothing is tuned "
             "to anyone's published values; none are quoted.\n\n"
             "Peaks: the signed extreme of each displacement component [mm] "
             "and its time [s], sampled every 10 ms; volumes in mL.\n\n"
@@ -209,7 +226,7 @@ namespace app
         if (run.done && run.failure.empty() &&
             run.refinement == options.refinements.back())
           md << "\n![Step " << run.step.name << "]("
-             << plot_name(run.step.name, options.degree) << ")\n";
+             << plot_name(run.step.name, options) << ")\n";
       solver::io::AtomicFile::write(report, md.str());
     }
   } // namespace
@@ -236,6 +253,12 @@ namespace app
       ->check(CLI::Range(1u, 5u));
     command->add_option("--degree", options.degree, "element degree (1, 2)")
       ->check(CLI::Range(1u, 2u));
+    command
+      ->add_option("--mapping-degree",
+                   options.mapping_degree,
+                   "degree of the geometry (default 2: the ellipsoid's "
+                   "surfaces interpolated quadratically; 1: trilinear)")
+      ->check(CLI::Range(1u, 4u));
     command->add_option("--time-step", options.time_step, "[s] (default 1e-3)")
       ->check(positive_number);
     command->add_option("--end", options.end_time, "[s] end time (default 1)")
@@ -284,7 +307,8 @@ namespace app
     command_line << " --refinements ";
     for (std::size_t k = 0; k < options.refinements.size(); ++k)
       command_line << (k ? "," : "") << options.refinements[k];
-    command_line << " --degree " << options.degree;
+    command_line << " --degree " << options.degree << " --mapping-degree "
+                 << options.mapping_degree;
     const fs::path report(options.report);
     const fs::path out(options.output_directory);
 
@@ -317,6 +341,7 @@ namespace app
             benchmark::Options o;
             o.refinement        = run.refinement;
             o.degree            = options.degree;
+            o.mapping_degree    = options.mapping_degree;
             o.time_step         = options.time_step;
             o.end_time          = options.end_time;
             double     last     = -1;
@@ -346,13 +371,12 @@ namespace app
             on_root([&] {
               if (run.failure.empty())
                 {
-                  write_csv(run,
-                            out / (run_name(run, options.degree) + ".csv"));
+                  write_csv(run, out / (run_name(run, options) + ".csv"));
                   if (run.refinement == options.refinements.back())
                     write_plot(run,
-                               options.degree,
+                               options,
                                report.parent_path() /
-                                 plot_name(run.step.name, options.degree));
+                                 plot_name(run.step.name, options));
                 }
               std::fprintf(stderr,
                            "arostica2025: step %s, r = %u: %s, %.1f s\n",

@@ -1,5 +1,5 @@
 // heartloop arostica2025 [--steps LIST] [--refinements LIST] [--degree 1|2]
-// [--time-step DT] [--end T] [--report FILE] [--out DIR]
+// [--mapping-degree K] [--time-step DT] [--end T] [--report FILE] [--out DIR]
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,8 +14,9 @@ namespace app
     std::vector<std::string> steps       = {"0A", "0B", "1", "2A", "2B", "2C"};
     std::vector<unsigned>    refinements = {2};
     unsigned                 degree      = 1;
-    double                   time_step   = 1e-3;
-    double                   end_time    = 1.0;
+    unsigned                 mapping_degree   = 2;
+    double                   time_step        = 1e-3;
+    double                   end_time         = 1.0;
     std::string              output_directory = "out/arostica2025";
     std::string              report = "docs/verification/arostica2025.md";
   };

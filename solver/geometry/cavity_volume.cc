@@ -1,4 +1,5 @@
-// Surface-integral cavity volume with Q1 geometry and displacement.
+// Surface-integral cavity volume on the mesh's geometry (trilinear by
+// default) and the displacement of its FE space.
 #include "solver/geometry/cavity_volume.h"
 
 #include "solver/core/input_error.h"
@@ -19,9 +20,11 @@
 namespace solver::geometry
 {
   CavityVolume::CavityVolume(std::set<dealii::types::boundary_id> endocardium,
-                             const CavityLid                     &lid)
+                             const CavityLid                     &lid,
+                             const dealii::Mapping<3>            &mapping)
       : endocardium_(std::move(endocardium))
       , lid_(lid)
+      , mapping_(&mapping)
   {
   }
 
@@ -65,7 +68,7 @@ namespace solver::geometry
   {
     const auto             &fe = dof_handler.get_fe();
     const dealii::QGauss<2> quadrature(fe.degree + 1);
-    dealii::FEFaceValues<3> fe_face(dealii::StaticMappingQ1<3>::mapping,
+    dealii::FEFaceValues<3> fe_face(*mapping_,
                                     fe,
                                     quadrature,
                                     dealii::update_values |

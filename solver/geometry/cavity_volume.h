@@ -6,6 +6,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <array>
@@ -34,8 +35,13 @@ namespace solver::geometry
   {
   public:
     /// @param[in] endocardium boundary ids of the cavity's endocardium.
-    CavityVolume(std::set<dealii::types::boundary_id> endocardium,
-                 const CavityLid                     &lid);
+    /// @param[in] mapping the geometry, kept by reference: the trilinear one
+    /// of the paper's meshes by default, a higher-order one on curved
+    /// meshes (mechanics::MechanicsSolver::mapping()).
+    CavityVolume(
+      std::set<dealii::types::boundary_id> endocardium,
+      const CavityLid                     &lid,
+      const dealii::Mapping<3> &mapping = dealii::StaticMappingQ1<3>::mapping);
 
     /// On the reference configuration (d = 0).
     double
@@ -102,5 +108,6 @@ namespace solver::geometry
 
     std::set<dealii::types::boundary_id> endocardium_;
     CavityLid                            lid_;
+    const dealii::Mapping<3>            *mapping_;
   };
 } // namespace solver::geometry

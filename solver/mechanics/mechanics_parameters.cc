@@ -53,6 +53,7 @@ namespace solver::mechanics
   {
     MechanicsParameters p;
     p.degree            = 1;
+    p.mapping_degree    = 1;
     p.quasi_static      = false;
     p.density           = 1e3;
     p.passive_law       = PassiveLaw::guccione;

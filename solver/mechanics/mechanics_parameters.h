@@ -90,7 +90,12 @@ namespace solver::mechanics
 
   struct MechanicsParameters
   {
-    unsigned           degree;       ///< Q_s displacement, s = 1 (paper) or 2
+    unsigned degree; ///< Q_s displacement, s = 1 (paper) or 2
+    /// Degree of the geometry's MappingQ: 1 (trilinear, the paper's), or
+    /// higher on a triangulation whose manifolds describe curved surfaces
+    /// (the Arostica 2025 ellipsoid). No scene entry: the gmsh meshes of the
+    /// scenes are flat.
+    unsigned           mapping_degree = 1;
     bool               quasi_static; ///< no inertia and no epicardial viscosity
     double             density;      ///< \f$\rho_s\f$ [kg/m^3]
     PassiveLaw         passive_law;  ///< "material/law"

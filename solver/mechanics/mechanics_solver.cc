@@ -15,6 +15,7 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q_cache.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
@@ -43,6 +44,21 @@ namespace solver::mechanics
     using dealii::Point;
     using dealii::Tensor;
     using dealii::types::boundary_id;
+
+    /// The geometry of degree k: MappingQ(1), the paper's meshes, or for
+    /// k > 1 a MappingQCache of MappingQ(k) on @p triangulation, whose
+    /// support points (each a query of the manifolds) are made once, not at
+    /// every FEValues::reinit.
+    std::unique_ptr<dealii::MappingQ<3>>
+    make_mapping(const unsigned                  degree,
+                 const dealii::Triangulation<3> &triangulation)
+    {
+      if (degree == 1)
+        return std::make_unique<dealii::MappingQ<3>>(1);
+      auto cache = std::make_unique<dealii::MappingQCache<3>>(degree);
+      cache->initialize(dealii::MappingQ<3>(degree), triangulation);
+      return cache;
+    }
 
     bool
     contains(const std::vector<boundary_id> &ids, const boundary_id id)
@@ -132,7 +148,7 @@ namespace solver::mechanics
       , active_stress_(parameters.active_stress)
       , viscous_stress_(parameters.viscosity)
       , fe_(dealii::FE_Q<3>(parameters.degree), 3)
-      , mapping_(std::make_unique<dealii::MappingQ<3>>(1))
+      , mapping_(make_mapping(parameters.mapping_degree, triangulation))
       , dof_handler_(triangulation)
   {
     setup_system();

@@ -55,6 +55,7 @@ namespace solver::verification::arostica2025
     mechanics::MechanicsParameters p =
       mechanics::MechanicsParameters::defaults();
     p.degree          = options.degree;
+    p.mapping_degree  = options.mapping_degree;
     p.quasi_static    = false;
     p.density         = 1000;
     p.passive_law     = mechanics::PassiveLaw::holzapfel_ogden;
@@ -89,7 +90,9 @@ namespace solver::verification::arostica2025
                                       tria,
                                       boundaries);
     solver.set_material_frames(material_frame);
-    const geometry::CavityVolume cavity({endocardium}, cavity_lid());
+    const geometry::CavityVolume cavity({endocardium},
+                                        cavity_lid(),
+                                        solver.mapping());
 
     ActivationParameters activation;
     activation.sigma0            = step.sigma0;

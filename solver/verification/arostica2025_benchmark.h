@@ -35,8 +35,11 @@ namespace solver::verification::arostica2025
 
   struct Options
   {
-    unsigned refinement      = 2;    ///< of the 5-cell shell (5 * 8^r cells)
-    unsigned degree          = 1;    ///< Q1 or Q2
+    unsigned refinement = 2; ///< of the 5-cell shell (5 * 8^r cells)
+    unsigned degree     = 1; ///< Q1 or Q2
+    /// Of the geometry: 2 interpolates the ellipsoid's surfaces
+    /// quadratically (its manifold, create_ellipsoid()), 1 trilinearly.
+    unsigned mapping_degree  = 2;
     double   time_step       = 1e-3; ///< [s] (the benchmark's)
     double   end_time        = 1.0;  ///< [s]
     double   output_interval = 1e-2; ///< [s] of the traces

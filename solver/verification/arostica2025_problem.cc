@@ -4,6 +4,7 @@
 
 #include "solver/core/input_error.h"
 #include "solver/verification/hemispherical_shell.h"
+#include "solver/verification/mapped_shell_manifold.h"
 
 #include <deal.II/base/numbers.h>
 #include <deal.II/grid/grid_generator.h>
@@ -61,6 +62,22 @@ namespace solver::verification::arostica2025
     to_benchmark_frame(const dealii::Point<3> &local)
     {
       return dealii::Point<3>(local[2], local[0], local[1]);
+    }
+
+    /// The inverse of to_benchmark_frame(sphere_to_ellipsoid()): radius
+    /// 1 + t, polar angle alpha = (mu + pi) / stretch(t), the azimuth kept.
+    dealii::Point<3>
+    ellipsoid_to_sphere(const dealii::Point<3> &X)
+    {
+      const Coordinates c       = coordinates(X);
+      const double      stretch = (pi + base_mu(c.t)) / half_pi;
+      const double      alpha   = (c.mu + pi) / stretch;
+      const double      radius  = 1 + c.t;
+      // In the construction's frame (X, Y, Z) = (y, z, x).
+      const double azimuth = std::atan2(X[2], X[1]);
+      return dealii::Point<3>(radius * std::sin(alpha) * std::cos(azimuth),
+                              radius * std::sin(alpha) * std::sin(azimuth),
+                              -radius * std::cos(alpha));
     }
   } // namespace
 
@@ -136,6 +153,15 @@ namespace solver::verification::arostica2025
                         [](const dealii::Point<3> &p) {
                           return to_benchmark_frame(sphere_to_ellipsoid(p));
                         });
+    // The exact geometry, for a MappingQ of degree > 1 (a Q1 mapping uses
+    // the vertices alone).
+    tria.set_all_manifold_ids(0);
+    tria.set_manifold(0,
+                      MappedShellManifold(
+                        [](const dealii::Point<3> &p) {
+                          return to_benchmark_frame(sphere_to_ellipsoid(p));
+                        },
+                        ellipsoid_to_sphere));
   }
 
   Coordinates

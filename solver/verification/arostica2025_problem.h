@@ -64,7 +64,9 @@ namespace solver::verification::arostica2025
    * onto the ellipsoidal shell as in land2015::create_ellipsoid (polar
    * angle from the south pole to mu + pi, stretched per transmural
    * coordinate), 2^r cells through the wall, 5 * 8^r in all. Boundary ids
-   * endocardium, epicardium, base.
+   * endocardium, epicardium, base. Manifold 0 on every cell, face and
+   * edge (MappedShellManifold): a MappingQ of degree k > 1 interpolates the
+   * true surfaces at degree k; the Q1 mapping sees the vertices alone.
    */
   void
   create_ellipsoid(dealii::parallel::distributed::Triangulation<3> &tria,

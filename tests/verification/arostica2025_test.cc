@@ -11,10 +11,15 @@
 
 #include <deal.II/base/numbers.h>
 #include <deal.II/distributed/tria.h>
+#include <deal.II/fe/mapping_q.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 namespace solver::verification::arostica2025
 {
@@ -75,25 +80,107 @@ namespace solver::verification::arostica2025
     EXPECT_NEAR(helix_angle(1), -60 * degree, 1e-15);
   }
 
+  namespace
+  {
+    /// Relative errors of the cavity volume on @p mapping's geometry against
+    /// the analytic one, at r = 1, 2, 3 (recorded as test properties).
+    std::vector<double>
+    cavity_volume_errors(const dealii::Mapping<3> &mapping,
+                         const std::string        &property)
+    {
+      const geometry::CavityVolume cavity({endocardium}, cavity_lid(), mapping);
+      const double                 exact = reference_cavity_volume();
+      std::vector<double>          errors;
+      for (const unsigned r : {1u, 2u, 3u})
+        {
+          dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+          create_ellipsoid(tria, r);
+          EXPECT_EQ(tria.n_global_active_cells(), 5u << (3 * r));
+          errors.push_back(std::abs(cavity.reference(tria) - exact) / exact);
+          ::testing::Test::RecordProperty(property + "_r" + std::to_string(r),
+                                          ::testing::PrintToString(
+                                            errors.back()));
+        }
+      std::printf("%s %.3e %.3e %.3e\n",
+                  property.c_str(),
+                  errors[0],
+                  errors[1],
+                  errors[2]);
+      return errors;
+    }
+  } // namespace
+
   TEST(Arostica2025Geometry, CavityVolumeConvergesAtSecondOrder)
   {
-    const geometry::CavityVolume cavity({endocardium}, cavity_lid());
-    const double                 exact = reference_cavity_volume();
-    std::vector<double>          errors;
-    for (const unsigned r : {1u, 2u, 3u})
-      {
-        dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
-        create_ellipsoid(tria, r);
-        EXPECT_EQ(tria.n_global_active_cells(), 5u << (3 * r));
-        errors.push_back(std::abs(cavity.reference(tria) - exact) / exact);
-      }
-    for (unsigned r = 1; r <= 3; ++r)
-      RecordProperty("error_r" + std::to_string(r),
-                     ::testing::PrintToString(errors[r - 1]));
+    const std::vector<double> errors =
+      cavity_volume_errors(dealii::StaticMappingQ1<3>::mapping,
+                           "trilinear_error");
     // The trilinear facets' chord sag: 1.4 % at r = 3 (32 cells around).
     EXPECT_GT(errors[0] / errors[1], 3.5);
     EXPECT_GT(errors[1] / errors[2], 3.5);
     EXPECT_LT(errors[2], 2e-2);
+  }
+
+  // The ellipsoid's manifold puts a MappingQ(2)'s support points (here the
+  // unit points of {0, 1/2, 1}^3, where the mapping interpolates them) of
+  // the endo- and epicardial faces on the true surfaces, where the
+  // trilinear face centres lie inside by the chord sag.
+  TEST(Arostica2025Geometry, QuadraticGeometryLiesOnTheSurfaces)
+  {
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    create_ellipsoid(tria, 1);
+    const dealii::MappingQ<3> quadratic(2), trilinear(1);
+    const auto level = [](const dealii::Point<3> &x, const double t) {
+      return (x[1] * x[1] + x[2] * x[2]) / (short_radius(t) * short_radius(t)) +
+             x[0] * x[0] / (long_radius(t) * long_radius(t)) - 1;
+    };
+    double   worst = 0, sag = 0;
+    unsigned n_points = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned f : cell->face_indices())
+          if (cell->face(f)->at_boundary() &&
+              cell->face(f)->boundary_id() != base)
+            {
+              const double   t = cell->face(f)->boundary_id() == epicardium;
+              const unsigned normal = f / 2;
+              for (unsigned i = 0; i < 3; ++i)
+                for (unsigned j = 0; j < 3; ++j)
+                  {
+                    dealii::Point<3> unit;
+                    unit[normal]           = f % 2;
+                    unit[(normal + 1) % 3] = 0.5 * i;
+                    unit[(normal + 2) % 3] = 0.5 * j;
+                    worst                  = std::max(
+                      worst,
+                      std::abs(level(
+                        quadratic.transform_unit_to_real_cell(cell, unit), t)));
+                    sag = std::max(
+                      sag,
+                      std::abs(level(
+                        trilinear.transform_unit_to_real_cell(cell, unit), t)));
+                    ++n_points;
+                  }
+            }
+    if (n_points == 0) // no owned boundary face on this rank
+      return;
+    EXPECT_LT(worst, 1e-13);
+    EXPECT_GT(sag, 1e-2);
+  }
+
+  // The same volume on the quadratic geometry: fourth order (the face
+  // errors of a quadratic interpolant cancel in the integral), a small
+  // fraction of the trilinear error.
+  TEST(Arostica2025Geometry, CavityVolumeOnTheQuadraticGeometry)
+  {
+    const std::vector<double> quadratic =
+      cavity_volume_errors(dealii::MappingQ<3>(2), "quadratic_error");
+    const std::vector<double> trilinear =
+      cavity_volume_errors(dealii::StaticMappingQ1<3>::mapping,
+                           "trilinear_error");
+    EXPECT_LT(quadratic[0], 0.1 * trilinear[0]);
+    EXPECT_GT(quadratic[0] / quadratic[1], 8);
+    EXPECT_GT(quadratic[1] / quadratic[2], 8);
   }
 
   TEST(Arostica2025Geometry, StepsAreTheBenchmarksAndOthersAreRefused)
