@@ -40,6 +40,9 @@ heartloop_cli_test(help_one_line_per_command EXIT 0 ARGS --help
 heartloop_cli_test(arostica2025_unknown_step EXIT 2
   ARGS arostica2025 --steps 1,3 --out ${WORK}/arostica_bad --report ${WORK}/arostica_bad/report.md
   STDERR "^heartloop: error: entry '--steps': unknown step '3' \\(0A, 0B, 1, 2A, 2B or 2C\\)\n$" ABSENT ${WORK}/arostica_bad)
+heartloop_cli_test(arostica2025_mapping_degree_out_of_range EXIT 2
+  ARGS arostica2025 --mapping-degree 5 --out ${WORK}/arostica_mapping --report ${WORK}/arostica_mapping/report.md
+  STDERR "^heartloop: error: --mapping-degree: Value 5 not in range 1 to 4 \\(see heartloop --help\\)\n$" ABSENT ${WORK}/arostica_mapping)
 heartloop_cli_test(arostica2025_end_between_steps EXIT 2
   ARGS arostica2025 --steps 1 --end 0.03 --time-step 0.02 --out ${WORK}/arostica_end --report ${WORK}/arostica_end/report.md
   STDERR "^heartloop: error: entry '--end': must be a whole number of time steps \\(--time-step\\)\n$" ABSENT ${WORK}/arostica_end)
