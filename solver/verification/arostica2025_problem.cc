@@ -29,6 +29,14 @@ namespace solver::verification::arostica2025
       return {{-short_radius(t) * std::sin(mu), long_radius(t) * std::cos(mu)}};
     }
 
+    /// mu + pi per polar angle alpha of the reference shell at transmural t:
+    /// [0, pi/2] onto [0, pi + mu_base(t)].
+    double
+    polar_stretch(const double t)
+    {
+      return (pi + base_mu(t)) / half_pi;
+    }
+
     /// The reference shell (radius in [1, 2], polar angle alpha from the
     /// south pole in [0, pi/2]) onto the ellipsoid, in the frame whose long
     /// axis is z; mu = -pi + alpha (pi + mu_base(t)) / (pi/2).
@@ -46,7 +54,7 @@ namespace solver::verification::arostica2025
       double       alpha = std::atan2(r_xy, -p[2]);
       if (std::abs(alpha - half_pi) < 1e-12)
         alpha = half_pi;
-      const double stretch = (pi + base_mu(t)) / half_pi;
+      const double stretch = polar_stretch(t);
       const double beta    = stretch * alpha;
       // sin(beta) / sin(alpha) -> stretch at the apex, to O(alpha^2).
       const double ratio =
@@ -64,15 +72,21 @@ namespace solver::verification::arostica2025
       return dealii::Point<3>(local[2], local[0], local[1]);
     }
 
-    /// The inverse of to_benchmark_frame(sphere_to_ellipsoid()): radius
-    /// 1 + t, polar angle alpha = (mu + pi) / stretch(t), the azimuth kept.
+    /// The reference shell onto the benchmark's ellipsoid.
     dealii::Point<3>
-    ellipsoid_to_sphere(const dealii::Point<3> &X)
+    shell_to_ellipsoid(const dealii::Point<3> &p)
     {
-      const Coordinates c       = coordinates(X);
-      const double      stretch = (pi + base_mu(c.t)) / half_pi;
-      const double      alpha   = (c.mu + pi) / stretch;
-      const double      radius  = 1 + c.t;
+      return to_benchmark_frame(sphere_to_ellipsoid(p));
+    }
+
+    /// The inverse of shell_to_ellipsoid(): radius 1 + t, polar angle
+    /// alpha = (mu + pi) / polar_stretch(t), the azimuth kept.
+    dealii::Point<3>
+    ellipsoid_to_shell(const dealii::Point<3> &X)
+    {
+      const Coordinates c      = coordinates(X);
+      const double      alpha  = (c.mu + pi) / polar_stretch(c.t);
+      const double      radius = 1 + c.t;
       // In the construction's frame (X, Y, Z) = (y, z, x).
       const double azimuth = std::atan2(X[2], X[1]);
       return dealii::Point<3>(radius * std::sin(alpha) * std::cos(azimuth),
@@ -145,23 +159,14 @@ namespace solver::verification::arostica2025
     if (tria.n_cells() != 0)
       throw core::InputError("arostica2025/ellipsoid",
                              "the triangulation must be empty");
-    create_mapped_shell(tria,
-                        refinement,
-                        endocardium,
-                        epicardium,
-                        base,
-                        [](const dealii::Point<3> &p) {
-                          return to_benchmark_frame(sphere_to_ellipsoid(p));
-                        });
+    create_mapped_shell(
+      tria, refinement, endocardium, epicardium, base, shell_to_ellipsoid);
     // The exact geometry, for a MappingQ of degree > 1 (a Q1 mapping uses
     // the vertices alone).
     tria.set_all_manifold_ids(0);
     tria.set_manifold(0,
-                      MappedShellManifold(
-                        [](const dealii::Point<3> &p) {
-                          return to_benchmark_frame(sphere_to_ellipsoid(p));
-                        },
-                        ellipsoid_to_sphere));
+                      MappedShellManifold(shell_to_ellipsoid,
+                                          ellipsoid_to_shell));
   }
 
   Coordinates

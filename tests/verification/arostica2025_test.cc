@@ -12,6 +12,7 @@
 #include <deal.II/base/numbers.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/manifold.h>
 
 #include <gtest/gtest.h>
 
@@ -119,6 +120,25 @@ namespace solver::verification::arostica2025
     EXPECT_GT(errors[0] / errors[1], 3.5);
     EXPECT_GT(errors[1] / errors[2], 3.5);
     EXPECT_LT(errors[2], 2e-2);
+  }
+
+  // The manifold's new point of one point is that point: its inverse map
+  // undoes the map that placed the vertices.
+  TEST(Arostica2025Geometry, ManifoldMapsEachVertexOntoItself)
+  {
+    dealii::parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
+    create_ellipsoid(tria, 1);
+    const dealii::Manifold<3, 3> &manifold = tria.get_manifold(0);
+    const double                  weight[] = {1.0};
+    double                        worst    = 0;
+    for (const dealii::Point<3> &vertex : tria.get_vertices())
+      worst =
+        std::max(worst,
+                 manifold
+                   .get_new_point(dealii::make_array_view(&vertex, &vertex + 1),
+                                  dealii::make_array_view(weight))
+                   .distance(vertex));
+    EXPECT_LT(worst, 1e-12); // [m], of a 0.1 m ellipsoid
   }
 
   // The ellipsoid's manifold puts a MappingQ(2)'s support points (here the
