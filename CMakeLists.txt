@@ -68,11 +68,11 @@ endfunction()
 
 
 # ---- solver -----------------------------------------------------------------
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLParser)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOLegacy IOXML IOXMLParser)
 add_library(heartloop_io STATIC solver/io/atomic_file.cc solver/io/binary_archive.cc solver/io/surface_vtu.cc solver/io/text_file.cc
-                               solver/io/vtk_array_types.cc solver/io/vtk_messages.cc solver/io/vtu_surface_reader.cc)
+                               solver/io/tetrahedral_grid.cc solver/io/vtk_array_types.cc solver/io/vtk_messages.cc solver/io/vtu_surface_reader.cc)
 heartloop_setup_plain_target(heartloop_io)
-target_link_libraries(heartloop_io PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser)
+target_link_libraries(heartloop_io PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML VTK::IOXMLParser)
 # The VTUs of distributed fields written by all ranks (MPI-IO, deal.II).
 add_library(heartloop_io_parallel STATIC solver/io/nodal_vtu.cc)
 heartloop_setup_dealii_target(heartloop_io_parallel)
@@ -143,7 +143,11 @@ add_library(heartloop_geometry STATIC
   solver/geometry/boundary_ids.cc
   solver/geometry/boundary_surface.cc
   solver/geometry/cavity_volume.cc
-  solver/geometry/mesh_quality.cc)
+  solver/geometry/heart_frame.cc
+  solver/geometry/mesh_quality.cc
+  solver/geometry/surface_tagging.cc
+  solver/geometry/tetrahedral_import.cc
+  solver/geometry/tetrahedral_mesh.cc)
 heartloop_setup_dealii_target(heartloop_geometry)
 target_link_libraries(heartloop_geometry heartloop_core ${GMSH_LIBRARY})
 

@@ -51,8 +51,8 @@ heartloop_unit_test(core_tests DEALII ON
   LIBRARIES heartloop_core)
 
 heartloop_unit_test(geometry_tests MPI
-  SOURCES geometry/geometry_test.cc
-  LIBRARIES heartloop_geometry)
+  SOURCES geometry/geometry_test.cc geometry/tetrahedral_import_test.cc
+  LIBRARIES heartloop_fibers heartloop_geometry)
 # The same tests on two ranks (the finest mesh only on one, for time).
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
 add_test(NAME geometry.two_ranks

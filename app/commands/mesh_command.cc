@@ -72,6 +72,94 @@ namespace app
                 millimetre_per_metre * lid.point[2]}},
               {"normal", {lid.normal[0], lid.normal[1], lid.normal[2]}}};
     }
+
+    /// Area of each boundary id [mm^2], summed over the ranks.
+    std::array<double, boundary_id::n_ids>
+    boundary_areas(const Triangulation &triangulation)
+    {
+      std::array<double, boundary_id::n_ids> area{};
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary() && face->boundary_id() < boundary_id::n_ids)
+              area[face->boundary_id()] +=
+                millimetre_per_metre * millimetre_per_metre * face->measure();
+      for (double &a : area)
+        a = dealii::Utilities::MPI::sum(a, triangulation.get_communicator());
+      return area;
+    }
+
+    nlohmann::ordered_json
+    area_json(const std::array<double, boundary_id::n_ids> &area)
+    {
+      nlohmann::ordered_json json;
+      for (unsigned id = 0; id < boundary_id::n_ids; ++id)
+        json[std::string(boundary_name(id))] = area[id];
+      return json;
+    }
+
+    nlohmann::ordered_json
+    import_json(const ImportReport &import)
+    {
+      const HeartFrame &frame = import.frame;
+      return {
+        {"format", import.format},
+        {"points", import.n_points},
+        {"tetrahedra", import.n_tetrahedra},
+        {"quadratic_elements_vertices_used", import.n_quadratic},
+        {"tetrahedra_reoriented", import.n_reoriented},
+        {"mm_per_file_unit", import.scale},
+        {"surface_tags", import.tags.source},
+        {"surface_area_mm2", area_json(import.area)},
+        {"lv_cavity_volume_mL", import.cavity_volume[0]},
+        {"rv_cavity_volume_mL", import.cavity_volume[1]},
+        {"automatic",
+         {{"surface_patches", import.tags.n_patches},
+          {"lv_wall_median_mm", import.tags.wall_thickness[0]},
+          {"rv_wall_median_mm", import.tags.wall_thickness[1]}}},
+        {"base_plane",
+         {{"point_mm", frame.base_point},
+          {"normal", frame.base_normal},
+          {"flatness_mm", frame.base_flatness}}},
+        {"apex_mm", frame.apex},
+        {"long_axis_length_mm", frame.long_axis_length},
+        {"frame",
+         {{"comment",
+           "x_heartloop = rotation (scale x_file - origin), in mm: the apex "
+           "towards -z, the base in z = 0, the RV towards +x"},
+          {"rotation", frame.rotation},
+          {"origin_mm", frame.origin}}}};
+    }
+
+    /// --write-tetrahedra: the idealized geometry's tetrahedra.
+    int
+    write_tetrahedra(const BiventricleParameters &geometry,
+                     const std::string           &file)
+    {
+      const bool is_root =
+        dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+      if (geometry.source != BiventricleParameters::Source::idealized)
+        {
+          if (is_root)
+            std::cerr << "heartloop: error: --write-tetrahedra: the scene's "
+                         "geometry/source is not 'idealized'\n";
+          return bad_input;
+        }
+      const std::string refusal =
+        output_refusal("--write-tetrahedra", file, false);
+      if (!refusal.empty())
+        {
+          if (is_root)
+            std::cerr << "heartloop: error: " << refusal << '\n';
+          return bad_input;
+        }
+      if (is_root)
+        {
+          write_idealized_tetrahedra(geometry, file);
+          std::cout << fs::absolute(file).lexically_normal().string() << '\n';
+        }
+      return success;
+    }
   } // namespace
 
   CLI::App *
@@ -80,10 +168,11 @@ namespace app
     CLI::App *command = app.add_subcommand(
       "mesh",
       "Build or read a scene's mesh and report its quality\n\n"
-      "Build (idealized biventricle) or read (.msh) the "
+      "Build (idealized biventricle) or read (.msh, .vtu, .vtk) the "
       "mesh of a scene; report its quality and "
-      "volumes; write mesh.vtu, surface.vtu (boundary ids), "
-      "mesh_report.json and "
+      "volumes (and, for a tetrahedral file, what the import found: "
+      "surfaces, cavities, the base plane, the frame); write mesh.vtu, "
+      "surface.vtu (boundary ids), mesh_report.json and "
       "images/mesh_tags_*.png into the output folder, whose "
       "path is printed last.");
     command
@@ -95,6 +184,18 @@ namespace app
     command->add_option("--set",
                         options.overrides,
                         "override an entry: section/entry=value (repeatable)");
+    command
+      ->add_option("--write-tetrahedra",
+                   options.tetrahedra_file,
+                   "write the scene's idealized biventricle as the "
+                   "tetrahedra it is split from, untagged, in mm (a .vtu or "
+                   ".vtk: a sample of a user's mesh), and nothing else")
+      ->check([](const std::string &file) {
+        const std::string extension = fs::path(file).extension();
+        return extension == ".vtu" || extension == ".vtk"
+                 ? std::string()
+                 : std::string("must end in .vtu or .vtk");
+      });
     return command;
   }
 
@@ -110,12 +211,22 @@ namespace app
     HeartloopParameters parameters;
     Triangulation       triangulation(comm);
     fs::path            out;
+    if (!options.tetrahedra_file.empty())
+      return load_scene(options.scene_file,
+                        options.overrides,
+                        scene,
+                        parameters)
+               ? write_tetrahedra(parameters.geometry, options.tetrahedra_file)
+               : bad_input;
+    std::optional<ImportReport> import;
     if (!load_scene_and_mesh(options.scene_file,
                              options.overrides,
                              scene,
                              parameters,
-                             triangulation) ||
-        !choose_output_folder(
+                             triangulation,
+                             &import))
+      return bad_input;
+    if (!choose_output_folder(
           options.output_directory, options.scene_file, "mesh", out))
       return bad_input;
     const double mesh_seconds =
@@ -141,7 +252,8 @@ namespace app
           CavityVolume(lv_endocardium, lv_lid).reference(triangulation);
         const double rv_volume =
           CavityVolume(rv_endocardium, rv_lid).reference(triangulation);
-        const BoundarySurface surface = BoundarySurface::gather(triangulation);
+        const BoundarySurface surface  = BoundarySurface::gather(triangulation);
+        const auto triangulation_areas = boundary_areas(triangulation);
         dealii::DoFHandler<3> nodes(triangulation);
         nodes.distribute_dofs(dealii::FE_Q<3>(1));
         const auto n_nodes = nodes.n_dofs();
@@ -173,8 +285,11 @@ namespace app
             report["edge_length_mm"]       = {
                     {"min", millimetre_per_metre * quality.min_edge},
                     {"max", millimetre_per_metre * quality.max_edge}};
-            report["lv_lid"]                  = lid_json(lv_lid);
-            report["rv_lid"]                  = lid_json(rv_lid);
+            report["lv_lid"]            = lid_json(lv_lid);
+            report["rv_lid"]            = lid_json(rv_lid);
+            report["boundary_area_mm2"] = area_json(triangulation_areas);
+            if (import)
+              report["import"] = import_json(*import);
             report["mesh_generation_seconds"] = mesh_seconds;
             solver::io::AtomicFile::write(out / "mesh_report.json",
                                           report.dump(2) + "\n");

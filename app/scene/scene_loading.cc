@@ -7,6 +7,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -24,12 +25,10 @@ namespace app
   } // namespace
 
   bool
-  load_scene_and_mesh(
-    const std::string                               &scene_file,
-    const std::vector<std::string>                  &overrides,
-    solver::core::Scene                             &scene,
-    HeartloopParameters                             &parameters,
-    dealii::parallel::distributed::Triangulation<3> &triangulation)
+  load_scene(const std::string              &scene_file,
+             const std::vector<std::string> &overrides,
+             solver::core::Scene            &scene,
+             HeartloopParameters            &parameters)
   {
     try
       {
@@ -42,15 +41,59 @@ namespace app
             scene
               .resolve_path("geometry/mesh file", parameters.geometry.mesh_file)
               .string();
-        try
+      }
+    catch (const std::exception &error)
+      {
+        if (is_root())
+          std::cerr << "heartloop: error: " << error.what() << '\n';
+        return false;
+      }
+    return true;
+  }
+
+  bool
+  load_scene_and_mesh(
+    const std::string                               &scene_file,
+    const std::vector<std::string>                  &overrides,
+    solver::core::Scene                             &scene,
+    HeartloopParameters                             &parameters,
+    dealii::parallel::distributed::Triangulation<3> &triangulation,
+    std::optional<solver::geometry::ImportReport>   *import)
+  {
+    if (!load_scene(scene_file, overrides, scene, parameters))
+      return false;
+    try
+      {
+        const auto start = std::chrono::steady_clock::now();
+        const auto report =
+          solver::geometry::BiventricleMesh(parameters.geometry)
+            .create(triangulation);
+        if (report && is_root())
           {
-            solver::geometry::BiventricleMesh(parameters.geometry)
-              .create(triangulation);
+            std::printf(
+              "heartloop: %s: %zu tetrahedra imported (surface tags: %s) in "
+              "%.1f s\n",
+              parameters.geometry.mesh_file.c_str(),
+              report->n_tetrahedra,
+              report->tags.source.c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                            start)
+                .count());
+            if (report->n_quadratic > 0)
+              std::printf("heartloop: %s: %zu quadratic elements, of which the "
+                          "vertices are used\n",
+                          parameters.geometry.mesh_file.c_str(),
+                          report->n_quadratic);
           }
-        catch (const solver::core::InputError &error)
-          {
-            throw scene.locate(error);
-          }
+        if (import != nullptr)
+          *import = report;
+      }
+    catch (const solver::core::InputError &error)
+      {
+        if (is_root())
+          std::cerr << "heartloop: error: " << scene.locate(error).what()
+                    << '\n';
+        return false;
       }
     catch (const std::exception &error)
       {

@@ -7,20 +7,34 @@
 #include "solver/core/scene.h"
 #include "solver/ep/conduction_velocity.h"
 #include "solver/ep/ttp06_cell.h"
+#include "solver/geometry/tetrahedral_import.h"
 
 #include <deal.II/distributed/tria.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace app
 {
   /**
-   * Reads @p scene_file, applies @p overrides, parses every module and
-   * builds the biventricular mesh (a mesh file is taken relative to the
-   * scene). On bad input prints one line (on the root rank) and returns
-   * false.
+   * Reads @p scene_file, applies @p overrides and parses every module (a
+   * mesh file is taken relative to the scene). On bad input prints one line
+   * (on the root rank) and returns false.
+   */
+  bool
+  load_scene(const std::string              &scene_file,
+             const std::vector<std::string> &overrides,
+             solver::core::Scene            &scene,
+             HeartloopParameters            &parameters);
+
+  /**
+   * load_scene(), then builds the biventricular mesh (a mesh file is taken
+   * relative to the scene). On bad input prints one line (on the root rank) and
+   * returns false. @p import, if given, receives what the import of a
+   * tetrahedral file found (nothing for other meshes); such an import says its
+   * size and time on one line.
    */
   bool
   load_scene_and_mesh(
@@ -28,7 +42,8 @@ namespace app
     const std::vector<std::string>                  &overrides,
     solver::core::Scene                             &scene,
     HeartloopParameters                             &parameters,
-    dealii::parallel::distributed::Triangulation<3> &triangulation);
+    dealii::parallel::distributed::Triangulation<3> &triangulation,
+    std::optional<solver::geometry::ImportReport>   *import = nullptr);
 
   /// Why heartloop could not write @p target (a folder if @p folder, else a
   /// file) given by command-line @p option, found before anything is

@@ -5,6 +5,8 @@
 #include "solver/core/input_error.h"
 #include "solver/core/units.h"
 #include "solver/geometry/boundary_ids.h"
+#include "solver/geometry/tetrahedral_import.h"
+#include "solver/io/tetrahedral_grid.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_tools.h>
@@ -12,6 +14,8 @@
 
 #include <gmsh.h>
 
+#include <boost/serialization/array.hpp>
+#include <boost/serialization/map.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
@@ -28,7 +32,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace solver::geometry
@@ -45,12 +51,17 @@ namespace solver::geometry
       std::vector<unsigned> tagged_quads; ///< 4 vertices each
       std::vector<unsigned> quad_ids;
       std::string           error; ///< "entry|message" from rank 0
+      /// A file of tetrahedra, as read; imported after the reading process.
+      TetrahedralMesh tetrahedral;
+      bool            imported = false; ///< a file of tetrahedra, imported
+      ImportReport    report;
 
       template <class Archive>
       void
       serialize(Archive &archive, const unsigned)
       {
-        archive &coordinates &hexahedra &tagged_quads &quad_ids &error;
+        archive &coordinates &hexahedra &tagged_quads &quad_ids &error
+          &tetrahedral &imported &report;
       }
     };
 
@@ -83,8 +94,10 @@ namespace solver::geometry
       return tag;
     }
 
+    /// The idealized geometry meshed by gmsh, in hexahedra (tetrahedra
+    /// split) or in the tetrahedra before the split.
     void
-    build_idealized(const BiventricleParameters &p)
+    build_idealized(const BiventricleParameters &p, const bool hexahedra = true)
     {
       namespace occ = gmsh::model::occ;
       gmsh::model::add("biventricle");
@@ -111,7 +124,9 @@ namespace solver::geometry
 
       gmsh::option::setNumber("Mesh.MeshSizeMin", p.mesh_size);
       gmsh::option::setNumber("Mesh.MeshSizeMax", p.mesh_size);
-      gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 2); // all hexahedra
+      if (hexahedra)
+        gmsh::option::setNumber("Mesh.SubdivisionAlgorithm",
+                                2); // all hexahedra
       // New nodes at straight midpoints: projecting them onto the curved
       // walls tangles hexahedra where the wall is thin.
       gmsh::option::setNumber("Mesh.SecondOrderLinear", 1);
@@ -150,6 +165,117 @@ namespace solver::geometry
           mesh.hexahedra.push_back(index_of.at(element_nodes[8 * e + v]));
     }
 
+    /// "msh 2.2", "msh 4.1", ...: the version line of the file's header.
+    std::string
+    msh_format(const std::string &file)
+    {
+      std::ifstream in(file);
+      std::string   header, version;
+      in >> header >> version;
+      return header == "$MeshFormat" ? "msh " + version : "msh";
+    }
+
+    /// The tetrahedra, triangles and physical groups of the gmsh model.
+    void
+    extract_tetrahedra(TetrahedralMesh &mesh)
+    {
+      std::vector<std::size_t> node_tags;
+      std::vector<double>      xyz, parametric;
+      gmsh::model::mesh::getNodes(
+        node_tags, xyz, parametric, -1, -1, false, false);
+      std::map<std::size_t, unsigned> index_of;
+      for (std::size_t i = 0; i < node_tags.size(); ++i)
+        index_of[node_tags[i]] = static_cast<unsigned>(i);
+      mesh.points = xyz;
+      // Linear and quadratic tetrahedra (gmsh types 4, 11) and triangles
+      // (2, 9): the corners come first.
+      for (const auto &[type, n_nodes, n_corners] :
+           {std::tuple{4, 4u, 4u}, {11, 10u, 4u}})
+        {
+          std::vector<std::size_t> tags, nodes;
+          gmsh::model::mesh::getElementsByType(type, tags, nodes);
+          for (std::size_t e = 0; e < tags.size(); ++e)
+            for (unsigned v = 0; v < n_corners; ++v)
+              mesh.tetrahedra.push_back(index_of.at(nodes[n_nodes * e + v]));
+          if (type == 11)
+            mesh.n_quadratic += tags.size();
+        }
+      gmsh::vectorpair groups;
+      gmsh::model::getPhysicalGroups(groups, 2);
+      for (const auto &[dim, group] : groups)
+        {
+          std::string name;
+          gmsh::model::getPhysicalName(dim, group, name);
+          if (!name.empty())
+            mesh.tag_names[group] = name;
+          std::vector<int> entities;
+          gmsh::model::getEntitiesForPhysicalGroup(dim, group, entities);
+          for (const int entity : entities)
+            for (const auto &[type, n_nodes] : {std::pair{2, 3u}, {9, 6u}})
+              {
+                std::vector<std::size_t> tags, nodes;
+                gmsh::model::mesh::getElementsByType(type, tags, nodes, entity);
+                for (std::size_t e = 0; e < tags.size(); ++e)
+                  {
+                    for (unsigned v = 0; v < 3; ++v)
+                      mesh.triangles.push_back(
+                        index_of.at(nodes[n_nodes * e + v]));
+                    mesh.triangle_tags.push_back(group);
+                  }
+              }
+        }
+    }
+
+    /// A .vtu or .vtk of tetrahedra, with the tag array if one is named.
+    void
+    read_vtk_tetrahedra(TetrahedralMesh &mesh, const BiventricleParameters &p)
+    {
+      io::TetrahedralGrid grid;
+      try
+        {
+          grid = io::read_tetrahedral_grid(p.mesh_file);
+        }
+      catch (const std::runtime_error &error)
+        {
+          throw core::InputError("geometry/mesh file", error.what());
+        }
+      mesh.format      = p.mesh_file.substr(p.mesh_file.size() - 3);
+      mesh.points      = std::move(grid.points);
+      mesh.tetrahedra  = std::move(grid.tetrahedra);
+      mesh.triangles   = std::move(grid.triangles);
+      mesh.n_quadratic = grid.n_quadratic;
+      if (p.surface_tags != BiventricleParameters::Tags::array)
+        return;
+      const auto on_cells  = grid.triangle_data.find(p.tag_array);
+      const auto on_points = grid.point_data.find(p.tag_array);
+      const bool cells =
+        on_cells != grid.triangle_data.end() && !mesh.triangles.empty();
+      if (!cells && on_points == grid.point_data.end())
+        {
+          std::string known;
+          for (const auto *arrays : {&grid.triangle_data, &grid.point_data})
+            for (const auto &array : *arrays)
+              known += (known.empty() ? "'" : ", '") + array.first + "'" +
+                       (arrays == &grid.point_data ? " (points)" : " (cells)");
+          throw core::InputError("geometry/tag array",
+                                 "the file has no cell or point array '" +
+                                   p.tag_array + "' (it has " +
+                                   (known.empty() ? "none" : known) + ")");
+        }
+      const std::vector<double> &values =
+        cells ? on_cells->second : on_points->second;
+      auto &tags = cells ? mesh.triangle_tags : mesh.point_tags;
+      for (const double value : values)
+        {
+          if (!(std::abs(value - std::round(value)) < 1e-9) ||
+              std::abs(value) > 1e9)
+            throw core::InputError("geometry/tag array",
+                                   "array '" + p.tag_array +
+                                     "' has a value that is not an integer");
+          tags.push_back(static_cast<int>(std::round(value)));
+        }
+    }
+
     /// Quadrilaterals of the named physical surface groups, with their ids.
     void
     extract_tagged_quads(RawMesh                               &mesh,
@@ -167,24 +293,9 @@ namespace solver::geometry
           group_tag[name] = tag;
           known += (known.empty() ? "'" : ", '") + name + "'";
         }
-      const std::vector<std::tuple<std::string, std::string, unsigned>> wanted =
-        {{"geometry/epicardium group",
-          p.epicardium_group,
-          boundary_id::epicardium},
-         {"geometry/lv endocardium group",
-          p.lv_endocardium_group,
-          boundary_id::lv_endocardium},
-         {"geometry/rv endocardium group",
-          p.rv_endocardium_group,
-          boundary_id::rv_endocardium_free_wall},
-         {"geometry/rv septum group",
-          p.rv_septum_group,
-          boundary_id::rv_endocardium_septum},
-         {"geometry/base group", p.base_group, boundary_id::base}};
+      const auto wanted = p.surface_groups();
       for (const auto &[entry, name, id] : wanted)
         {
-          if (name.empty() && id == boundary_id::rv_endocardium_septum)
-            continue;
           const auto group = group_tag.find(name);
           if (group == group_tag.end())
             throw core::InputError(entry,
@@ -228,7 +339,32 @@ namespace solver::geometry
               if (!std::filesystem::is_regular_file(p.mesh_file))
                 throw core::InputError("geometry/mesh file",
                                        "'" + p.mesh_file + "' not found");
+              const std::string extension =
+                std::filesystem::path(p.mesh_file).extension();
+              if (extension == ".vtu" || extension == ".vtk")
+                {
+                  read_vtk_tetrahedra(mesh.tetrahedral, p);
+                  return mesh;
+                }
+              if (std::filesystem::file_size(p.mesh_file) == 0)
+                throw core::InputError("geometry/mesh file",
+                                       "'" + p.mesh_file + "' is empty");
               gmsh::open(p.mesh_file);
+              {
+                std::vector<std::size_t> tags, nodes;
+                gmsh::model::mesh::getElementsByType(5, tags, nodes);
+                if (tags.empty())
+                  {
+                    mesh.tetrahedral.format = msh_format(p.mesh_file);
+                    extract_tetrahedra(mesh.tetrahedral);
+                    if (mesh.tetrahedral.tetrahedra.empty())
+                      throw core::InputError("geometry/mesh file",
+                                             "'" + p.mesh_file +
+                                               "' has no hexahedra and no "
+                                               "tetrahedra");
+                    return mesh;
+                  }
+              }
               extract_volume(mesh, index_of, p.mesh_file_scale);
               if (mesh.hexahedra.empty())
                 throw core::InputError("geometry/mesh file",
@@ -416,7 +552,7 @@ namespace solver::geometry
   {
   }
 
-  void
+  std::optional<ImportReport>
   BiventricleMesh::create(
     dealii::parallel::distributed::Triangulation<3> &triangulation) const
   {
@@ -441,7 +577,28 @@ namespace solver::geometry
                : std::string("geometry/mesh size|")) +
             "gmsh failed (" + error.what() + ")";
         }
-    mesh = dealii::Utilities::MPI::broadcast(comm, mesh, 0);
+    if (!mesh.tetrahedral.format.empty() && mesh.error.empty())
+      try
+        {
+          ImportedMesh imported =
+            import_tetrahedral_mesh(std::move(mesh.tetrahedral), parameters_);
+          mesh.coordinates  = std::move(imported.hexahedra.coordinates);
+          mesh.hexahedra    = std::move(imported.hexahedra.hexahedra);
+          mesh.tagged_quads = std::move(imported.hexahedra.quads);
+          mesh.quad_ids     = std::move(imported.hexahedra.quad_ids);
+          mesh.report       = std::move(imported.report);
+          mesh.imported     = true;
+        }
+      catch (const core::InputError &e)
+        {
+          mesh.error = e.entry() + "|" +
+                       (e.entry() == "geometry/mesh file"
+                          ? "'" + parameters_.mesh_file + "': "
+                          : std::string()) +
+                       e.message();
+        }
+    mesh.tetrahedral = TetrahedralMesh();
+    mesh             = dealii::Utilities::MPI::broadcast(comm, mesh, 0);
     if (!mesh.error.empty())
       {
         const auto bar = mesh.error.find('|');
@@ -550,5 +707,21 @@ namespace solver::geometry
 
     if (parameters_.n_global_refinements > 0)
       triangulation.refine_global(parameters_.n_global_refinements);
+    return mesh.imported ? std::optional<ImportReport>(mesh.report)
+                         : std::nullopt;
+  }
+
+  void
+  write_idealized_tetrahedra(const BiventricleParameters &parameters,
+                             const std::string           &file)
+  {
+    GmshSession session;
+    build_idealized(parameters, false);
+    TetrahedralMesh mesh;
+    extract_tetrahedra(mesh);
+    io::TetrahedralGrid grid;
+    grid.points     = mesh.points;
+    grid.tetrahedra = mesh.tetrahedra;
+    io::write_tetrahedral_grid(file, grid);
   }
 } // namespace solver::geometry

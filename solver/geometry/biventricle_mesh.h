@@ -4,8 +4,11 @@
 #pragma once
 
 #include "solver/geometry/biventricle_parameters.h"
+#include "solver/geometry/tetrahedral_import.h"
 
 #include <deal.II/distributed/tria.h>
+
+#include <optional>
 
 namespace solver::geometry
 {
@@ -20,17 +23,34 @@ namespace solver::geometry
    * physical groups named in the parameters. Throws core::InputError for a
    * file without the needed groups, with inverted cells or with boundary
    * faces in no group (not a closed, tagged volume).
+   *
+   * A file of tetrahedra (.msh without hexahedra, .vtu, .vtk) is imported
+   * by import_tetrahedral_mesh(): tagged, moved into heartloop's frame and
+   * split into hexahedra.
+   *
+   * @return what the import found, on every rank; nothing for the
+   *   idealized geometry and a hexahedral file.
    */
   class BiventricleMesh
   {
   public:
     explicit BiventricleMesh(const BiventricleParameters &parameters);
 
-    void
+    std::optional<ImportReport>
     create(
       dealii::parallel::distributed::Triangulation<3> &triangulation) const;
 
   private:
     BiventricleParameters parameters_;
   };
+
+  /**
+   * The idealized biventricle of @p parameters in the tetrahedra gmsh makes
+   * before splitting them (BiventricleMesh splits them into the hexahedra
+   * of the same points), without tags, in mm, as .vtu or legacy .vtk by the
+   * extension of @p file: a sample of a user's mesh. On one process.
+   */
+  void
+  write_idealized_tetrahedra(const BiventricleParameters &parameters,
+                             const std::string           &file);
 } // namespace solver::geometry

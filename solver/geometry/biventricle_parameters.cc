@@ -3,6 +3,7 @@
 #include "solver/geometry/biventricle_parameters.h"
 
 #include "solver/core/input_error.h"
+#include "solver/geometry/boundary_ids.h"
 
 #include <sstream>
 
@@ -96,6 +97,25 @@ namespace solver::geometry
     }
   } // namespace
 
+  std::vector<std::tuple<std::string, std::string, unsigned>>
+  BiventricleParameters::surface_groups() const
+  {
+    std::vector<std::tuple<std::string, std::string, unsigned>> groups = {
+      {"geometry/epicardium group", epicardium_group, boundary_id::epicardium},
+      {"geometry/lv endocardium group",
+       lv_endocardium_group,
+       boundary_id::lv_endocardium},
+      {"geometry/rv endocardium group",
+       rv_endocardium_group,
+       boundary_id::rv_endocardium_free_wall}};
+    if (!rv_septum_group.empty())
+      groups.emplace_back("geometry/rv septum group",
+                          rv_septum_group,
+                          boundary_id::rv_endocardium_septum);
+    groups.emplace_back("geometry/base group", base_group, boundary_id::base);
+    return groups;
+  }
+
   void
   BiventricleParameters::declare(ParameterHandler &prm)
   {
@@ -139,7 +159,9 @@ namespace solver::geometry
       "mesh file",
       "",
       Anything(),
-      "gmsh .msh file (source = file), hexahedra with physical surface groups");
+      "the mesh (source = file): a gmsh .msh of hexahedra with physical "
+      "surface groups, or of tetrahedra (formats 2.2 and 4.1); or a VTK "
+      ".vtu/.vtk unstructured grid of tetrahedra");
     prm.declare_entry(
       "mesh file scale",
       "1",
@@ -167,6 +189,26 @@ namespace solver::geometry
                       "base",
                       Anything(),
                       "physical group name of the basal plane");
+    prm.declare_entry(
+      "surface tags",
+      "physical groups",
+      Selection("physical groups|array|automatic"),
+      "where the boundary ids of a file come from: its 'physical groups' "
+      "(named by the '... group' entries), a cell or point 'array' (named by "
+      "'tag array'; the '... group' entries are its integer values), or "
+      "'automatic' (from the shape: the planar base, the cavities; "
+      "tetrahedral meshes)");
+    prm.declare_entry("tag array",
+                      "",
+                      Anything(),
+                      "name of the cell or point array of surface tags "
+                      "(surface tags = array)");
+    prm.declare_entry("lv cavity",
+                      "thicker wall",
+                      Selection("thicker wall|larger volume"),
+                      "which endocardium the automatic tags take for the "
+                      "LV's: the one with the thicker wall, or the larger "
+                      "cavity");
     prm.enter_subsection("cavity lids");
     for (const char *ventricle : {"lv", "rv"})
       prm.declare_entry(
@@ -186,20 +228,26 @@ namespace solver::geometry
   {
     prm.enter_subsection("geometry");
     source = prm.get("source") == "file" ? Source::file : Source::idealized;
-    lv_epicardium        = parse_ellipsoid(prm, "lv epicardium");
-    lv_endocardium       = parse_ellipsoid(prm, "lv endocardium");
-    rv_epicardium        = parse_ellipsoid(prm, "rv epicardium");
-    rv_endocardium       = parse_ellipsoid(prm, "rv endocardium");
-    base_height          = prm.get_double("base height");
-    mesh_size            = prm.get_double("mesh size");
-    n_global_refinements = prm.get_integer("global refinements");
-    mesh_file            = prm.get("mesh file");
-    mesh_file_scale      = prm.get_double("mesh file scale");
-    epicardium_group     = prm.get("epicardium group");
-    lv_endocardium_group = prm.get("lv endocardium group");
-    rv_endocardium_group = prm.get("rv endocardium group");
-    rv_septum_group      = prm.get("rv septum group");
-    base_group           = prm.get("base group");
+    lv_epicardium               = parse_ellipsoid(prm, "lv epicardium");
+    lv_endocardium              = parse_ellipsoid(prm, "lv endocardium");
+    rv_epicardium               = parse_ellipsoid(prm, "rv epicardium");
+    rv_endocardium              = parse_ellipsoid(prm, "rv endocardium");
+    base_height                 = prm.get_double("base height");
+    mesh_size                   = prm.get_double("mesh size");
+    n_global_refinements        = prm.get_integer("global refinements");
+    mesh_file                   = prm.get("mesh file");
+    mesh_file_scale             = prm.get_double("mesh file scale");
+    epicardium_group            = prm.get("epicardium group");
+    lv_endocardium_group        = prm.get("lv endocardium group");
+    rv_endocardium_group        = prm.get("rv endocardium group");
+    rv_septum_group             = prm.get("rv septum group");
+    base_group                  = prm.get("base group");
+    const std::string tags_text = prm.get("surface tags");
+    surface_tags                = tags_text == "array"       ? Tags::array
+                                  : tags_text == "automatic" ? Tags::automatic
+                                                             : Tags::physical_groups;
+    tag_array                   = prm.get("tag array");
+    lv_cavity                   = prm.get("lv cavity");
     prm.enter_subsection("cavity lids");
     lv_lid = parse_lid(prm.get("lv lid"), "geometry/cavity lids/lv lid");
     rv_lid = parse_lid(prm.get("rv lid"), "geometry/cavity lids/rv lid");
@@ -209,6 +257,10 @@ namespace solver::geometry
     if (source == Source::file && mesh_file.empty())
       throw core::InputError("geometry/mesh file",
                              "is required when source = file");
+    if (source == Source::file && surface_tags == Tags::array &&
+        tag_array.empty())
+      throw core::InputError("geometry/tag array",
+                             "is required when surface tags = array");
     if (source == Source::idealized)
       {
         if (!encloses(lv_epicardium, lv_endocardium))

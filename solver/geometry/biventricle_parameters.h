@@ -8,6 +8,8 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace solver::geometry
 {
@@ -31,6 +33,14 @@ namespace solver::geometry
 
     Source source;
 
+    /// Where a file's boundary ids come from (docs/geometry.md).
+    enum class Tags
+    {
+      physical_groups, ///< named physical groups of the .msh
+      array,           ///< a cell or point array of a .vtu/.vtk (tag_array)
+      automatic        ///< from the shape (tetrahedral meshes only)
+    };
+
     Ellipsoid lv_epicardium;
     Ellipsoid lv_endocardium;
     Ellipsoid rv_epicardium;
@@ -47,12 +57,22 @@ namespace solver::geometry
     std::string
       rv_septum_group; ///< optional; empty: RV endocardium is all free wall
     std::string base_group;
+    Tags        surface_tags;
+    std::string tag_array; ///< name of the array of Tags::array
+    /// "thicker wall" or "larger volume": which cavity the automatic tags
+    /// take for the LV.
+    std::string lv_cavity;
 
     /// Lids of the cavities for the volume integral (paper Sec. 2.2.4;
     /// docs/geometry.md):
     /// point b [mm] and normal h; unset: from the base (CavityVolume::
     /// lid_from_base).
     std::optional<std::array<double, 6>> lv_lid, rv_lid;
+
+    /// The surfaces a file tags, as (scene entry, its group name or value,
+    /// boundary id); without the RV septum if its entry is empty.
+    std::vector<std::tuple<std::string, std::string, unsigned>>
+    surface_groups() const;
 
     static void
     declare(dealii::ParameterHandler &prm);

@@ -155,6 +155,26 @@ heartloop_cli_test(mesh_crashing_gmsh EXIT 2 ONE_LINE
   ARGS mesh ${DATA}/mesh_file.prm --out ${WORK}/mesh_crashing --set "geometry/mesh file=${DATA}/crashes_gmsh.msh"
   STDERR "entry 'geometry/mesh file': '.*crashes_gmsh.msh': gmsh crashed reading it \\(Segmentation fault\\): a malformed file"
   ABSENT ${WORK}/mesh_crashing)
+# A user's own tetrahedral heart: the idealized one's tetrahedra written,
+# imported untagged (docs/geometry.md); in the wrong units, refused.
+set(OWN_HEART ${CMAKE_CURRENT_BINARY_DIR}/own_heart.vtu)
+heartloop_cli_test(mesh_write_tetrahedra EXIT 0
+  ARGS mesh scenes/demo.prm --write-tetrahedra ${OWN_HEART} FRESH ${OWN_HEART}
+  STDOUT "own_heart.vtu\n$" PRESENT ${OWN_HEART})
+set_tests_properties(cli.mesh_write_tetrahedra PROPERTIES FIXTURES_SETUP own_heart)
+heartloop_cli_test(mesh_own_heart EXIT 0
+  ARGS mesh ${DATA}/own_heart.prm --out ${WORK}/own_heart --set "geometry/mesh file=${OWN_HEART}"
+  PRESENT ${WORK}/own_heart/mesh_report.json
+  PRESENT_MATCHES "\"import\": {\n +\"format\": \"vtu\",\n +\"points\": [0-9]+,\n +\"tetrahedra\": 2224,.*\"surface_tags\": \"automatic\".*\"long_axis_length_mm\": (86|85[.]99)")
+heartloop_cli_test(mesh_own_heart_in_wrong_units EXIT 2 ONE_LINE
+  ARGS mesh ${DATA}/own_heart.prm --out ${WORK}/own_heart_units --set "geometry/mesh file=${OWN_HEART}" --set "geometry/mesh file scale=0.001"
+  STDERR "--set: entry 'geometry/mesh file scale': the heart is 0.086 mm from base to apex at 0.001 mm per file unit; a heart is 50 to 150 mm long: set 'mesh file scale' to 1\n"
+  ABSENT ${WORK}/own_heart_units)
+heartloop_cli_test(mesh_write_tetrahedra_of_a_file EXIT 2 ONE_LINE
+  ARGS mesh ${DATA}/own_heart.prm --set "geometry/mesh file=${OWN_HEART}" --write-tetrahedra ${WORK}/copy.vtu
+  STDERR "--write-tetrahedra: the scene's geometry/source is not 'idealized'" ABSENT ${WORK}/copy.vtu)
+set_tests_properties(cli.mesh_own_heart cli.mesh_own_heart_in_wrong_units cli.mesh_write_tetrahedra_of_a_file
+                     PROPERTIES FIXTURES_REQUIRED own_heart)
 heartloop_cli_test(mesh_too_coarse EXIT 2 ONE_LINE
   ARGS mesh scenes/biventricle.prm --out ${WORK}/mesh_coarse --set "geometry/mesh size=12"
   STDERR "entry 'geometry/mesh size': must be at most the LV wall thickness" ABSENT ${WORK}/mesh_coarse)

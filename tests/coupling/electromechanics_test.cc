@@ -19,6 +19,7 @@
 #include "solver/fibers/fiber_generator.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/boundary_ids.h"
+#include "tests/geometry/tetrahedral_heart.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
@@ -199,6 +200,36 @@ namespace
                 .reference(mesh);
   }
 
+  /// @p n coupled steps of @p model: each converges, meets the volume
+  /// constraints and conserves the blood.
+  void
+  expect_steps_meet_constraints(Electromechanics &model, const unsigned n)
+  {
+    const double blood = model.total_blood_volume();
+    for (unsigned k = 0; k < n; ++k)
+      {
+        const auto report = model.step();
+        EXPECT_TRUE(report.newton.converged);
+        EXPECT_LE(report.volume_errors.back(), 1e-7);
+        EXPECT_NEAR(model.total_blood_volume(), blood, 1e-6 * blood);
+      }
+  }
+
+  /// The coupled model of @p parameters, its volumes 10 % above the mesh's
+  /// cavities, inflated; then three steps meet the constraints.
+  void
+  inflate_and_expect_steps_meet_constraints(
+    solver::coupling::ModelParameters parameters)
+  {
+    solver::coupling::CoupledModel coupled(parameters, MPI_COMM_WORLD);
+    coupled.refine_and_generate_fibers();
+    auto &initial = parameters.circulation.initial_state;
+    set_volumes_above_rest(initial, coupled.mechanics_mesh());
+    Electromechanics &model = coupled.start(initial);
+    model.inflate_to_end_diastole();
+    expect_steps_meet_constraints(model, 3);
+  }
+
   // The same short run with the generalized-alpha scheme for the mechanics
   // (mechanics/time scheme): the constraints are met and blood conserved.
   TEST(Electromechanics, GeneralizedAlphaShortRunMeetsConstraints)
@@ -207,21 +238,25 @@ namespace
       short_run_parameters(0, "10");
     parameters.mechanics.time_scheme =
       solver::mechanics::TimeScheme::generalized_alpha;
-    const MPI_Comm                 comm = MPI_COMM_WORLD;
-    solver::coupling::CoupledModel coupled(parameters, comm);
-    coupled.refine_and_generate_fibers();
-    auto &initial = parameters.circulation.initial_state;
-    set_volumes_above_rest(initial, coupled.mechanics_mesh());
-    Electromechanics &model = coupled.start(initial);
-    model.inflate_to_end_diastole();
-    const double blood = model.total_blood_volume();
-    for (unsigned n = 0; n < 3; ++n)
-      {
-        const auto report = model.step();
-        EXPECT_TRUE(report.newton.converged);
-        EXPECT_LE(report.volume_errors.back(), 1e-7);
-        EXPECT_NEAR(model.total_blood_volume(), blood, 1e-6 * blood);
-      }
+    inflate_and_expect_steps_meet_constraints(parameters);
+  }
+
+  // A heart of the users' kind: the idealized tetrahedra moved by a smooth
+  // random field (tests/geometry/tetrahedral_heart.h), untagged, tagged
+  // automatically; the coupled steps meet the constraints and conserve blood.
+  TEST(Electromechanics, PerturbedTetrahedralHeartRunsCoupledSteps)
+  {
+    solver::coupling::ModelParameters parameters =
+      short_run_parameters(0, "10");
+    solver::io::TetrahedralGrid grid =
+      tetrahedral_heart::idealized_tetrahedra(10);
+    tetrahedral_heart::perturb(grid);
+    auto &geometry     = parameters.geometry;
+    geometry.source    = solver::geometry::BiventricleParameters::Source::file;
+    geometry.mesh_file = tetrahedral_heart::written(grid, "perturbed.vtu");
+    geometry.surface_tags =
+      solver::geometry::BiventricleParameters::Tags::automatic;
+    inflate_and_expect_steps_meet_constraints(parameters);
   }
 
   /// The smallest and largest owned entry of @p v over all ranks.
