@@ -313,12 +313,16 @@ namespace
 
 TEST(TetrahedralImport, EveryFormatIsTaggedAsTheIdealized)
 {
+  // Rotated and in metres, as the .vtu of the first test.
   solver::io::TetrahedralGrid grid = idealized_tetrahedra();
-  transform(grid, rotation(), 1);
-  expect_areas_of_the_idealized(imported_areas(written(grid, "rotated.vtk")),
+  transform(grid, rotation(), 1e-3);
+  const std::map<std::string, std::string> in_metres = {
+    {"surface tags", "automatic"}, {"mesh file scale", "1000"}};
+  expect_areas_of_the_idealized(imported_areas(written(grid, "rotated.vtk"),
+                                               in_metres),
                                 "legacy .vtk");
   const std::string msh22 = written_msh22(grid, {}, {}, "rotated22.msh");
-  expect_areas_of_the_idealized(imported_areas(msh22), "msh 2.2");
+  expect_areas_of_the_idealized(imported_areas(msh22, in_metres), "msh 2.2");
   // The same mesh written by gmsh in its format 4.1.
   const std::string msh41 = scratch_file("rotated41.msh");
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
@@ -331,7 +335,7 @@ TEST(TetrahedralImport, EveryFormatIsTaggedAsTheIdealized)
       gmsh::finalize();
     }
   MPI_Barrier(MPI_COMM_WORLD);
-  expect_areas_of_the_idealized(imported_areas(msh41), "msh 4.1");
+  expect_areas_of_the_idealized(imported_areas(msh41, in_metres), "msh 4.1");
 
   // A mirrored mesh: every tetrahedron left-handed, turned as a whole.
   solver::io::TetrahedralGrid mirrored = idealized_tetrahedra();
