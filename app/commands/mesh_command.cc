@@ -153,12 +153,28 @@ namespace app
             std::cerr << "heartloop: error: " << refusal << '\n';
           return bad_input;
         }
+      std::string failure;
       if (is_root)
-        {
-          write_idealized_tetrahedra(geometry, file);
-          std::cout << fs::absolute(file).lexically_normal().string() << '\n';
-        }
-      return success;
+        try
+          {
+            write_idealized_tetrahedra(geometry, file);
+            std::cout << fs::absolute(file).lexically_normal().string() << '\n';
+          }
+        catch (const std::string &gmsh_message) // gmsh throws strings
+          {
+            failure = "gmsh: " + gmsh_message;
+          }
+        catch (const std::exception &error)
+          {
+            failure = error.what();
+          }
+      failure = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, failure, 0);
+      if (failure.empty())
+        return success;
+      if (is_root)
+        std::cerr << "heartloop: mesh failed: --write-tetrahedra: " << failure
+                  << '\n';
+      return run_failure;
     }
   } // namespace
 

@@ -34,6 +34,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -186,7 +187,8 @@ namespace solver::geometry
       std::map<std::size_t, unsigned> index_of;
       for (std::size_t i = 0; i < node_tags.size(); ++i)
         index_of[node_tags[i]] = static_cast<unsigned>(i);
-      mesh.points = xyz;
+      mesh.points        = xyz;
+      mesh.point_numbers = node_tags;
       // Linear and quadratic tetrahedra (gmsh types 4, 11) and triangles
       // (2, 9): the corners come first.
       for (const auto &[type, n_nodes, n_corners] :
@@ -195,8 +197,11 @@ namespace solver::geometry
           std::vector<std::size_t> tags, nodes;
           gmsh::model::mesh::getElementsByType(type, tags, nodes);
           for (std::size_t e = 0; e < tags.size(); ++e)
-            for (unsigned v = 0; v < n_corners; ++v)
-              mesh.tetrahedra.push_back(index_of.at(nodes[n_nodes * e + v]));
+            {
+              for (unsigned v = 0; v < n_corners; ++v)
+                mesh.tetrahedra.push_back(index_of.at(nodes[n_nodes * e + v]));
+              mesh.tetrahedron_numbers.push_back(tags[e]);
+            }
           if (type == 11)
             mesh.n_quadratic += tags.size();
         }
@@ -239,18 +244,23 @@ namespace solver::geometry
         {
           throw core::InputError("geometry/mesh file", error.what());
         }
-      mesh.format      = p.mesh_file.substr(p.mesh_file.size() - 3);
-      mesh.points      = std::move(grid.points);
-      mesh.tetrahedra  = std::move(grid.tetrahedra);
-      mesh.triangles   = std::move(grid.triangles);
-      mesh.n_quadratic = grid.n_quadratic;
+      mesh.format = p.mesh_file.substr(p.mesh_file.size() - 3);
+      // VTK's own ids, from 0 as ParaView shows them.
+      mesh.point_numbers.resize(grid.points.size() / 3);
+      std::iota(mesh.point_numbers.begin(), mesh.point_numbers.end(), 0);
+      mesh.tetrahedron_numbers = std::move(grid.tetrahedron_cells);
+      mesh.points              = std::move(grid.points);
+      mesh.tetrahedra          = std::move(grid.tetrahedra);
+      mesh.triangles           = std::move(grid.triangles);
+      mesh.n_quadratic         = grid.n_quadratic;
       if (p.surface_tags != BiventricleParameters::Tags::array)
         return;
       const auto on_cells  = grid.triangle_data.find(p.tag_array);
       const auto on_points = grid.point_data.find(p.tag_array);
       const bool cells =
         on_cells != grid.triangle_data.end() && !mesh.triangles.empty();
-      if (!cells && on_points == grid.point_data.end())
+      if (on_cells == grid.triangle_data.end() &&
+          on_points == grid.point_data.end())
         {
           std::string known;
           for (const auto *arrays : {&grid.triangle_data, &grid.point_data})
@@ -262,6 +272,12 @@ namespace solver::geometry
                                    p.tag_array + "' (it has " +
                                    (known.empty() ? "none" : known) + ")");
         }
+      if (!cells && on_points == grid.point_data.end())
+        throw core::InputError("geometry/tag array",
+                               "array '" + p.tag_array +
+                                 "' is on the file's cells, but the file has "
+                                 "no triangles to tag: give the surfaces as "
+                                 "triangles or the tags as a point array");
       const std::vector<double> &values =
         cells ? on_cells->second : on_points->second;
       auto &tags = cells ? mesh.triangle_tags : mesh.point_tags;
@@ -355,6 +371,11 @@ namespace solver::geometry
                 gmsh::model::mesh::getElementsByType(5, tags, nodes);
                 if (tags.empty())
                   {
+                    if (p.surface_tags == BiventricleParameters::Tags::array)
+                      throw core::InputError(
+                        "geometry/surface tags",
+                        "'array' is for a .vtu or .vtk; a .msh is tagged by "
+                        "its 'physical groups' (or 'automatic')");
                     mesh.tetrahedral.format = msh_format(p.mesh_file);
                     extract_tetrahedra(mesh.tetrahedral);
                     if (mesh.tetrahedral.tetrahedra.empty())
@@ -591,11 +612,19 @@ namespace solver::geometry
         }
       catch (const core::InputError &e)
         {
-          mesh.error = e.entry() + "|" +
-                       (e.entry() == "geometry/mesh file"
-                          ? "'" + parameters_.mesh_file + "': "
-                          : std::string()) +
-                       e.message();
+          mesh.error =
+            e.entry() + "|'" + parameters_.mesh_file + "': " + e.message();
+        }
+      catch (const std::bad_alloc &)
+        {
+          // Said on every rank: the others wait in the broadcast.
+          mesh.error = "geometry/mesh file|'" + parameters_.mesh_file +
+                       "': out of memory importing it";
+        }
+      catch (const std::exception &e)
+        {
+          mesh.error = "geometry/mesh file|'" + parameters_.mesh_file +
+                       "': the import failed (" + e.what() + ")";
         }
     mesh.tetrahedral = TetrahedralMesh();
     mesh             = dealii::Utilities::MPI::broadcast(comm, mesh, 0);

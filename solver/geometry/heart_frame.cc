@@ -104,9 +104,14 @@ namespace solver::geometry
     frame.base_normal = unit(base.normal);
     const Vector3 &h  = frame.base_normal;
     // The apex: the point farthest below the basal plane.
-    double depth = -1e300, flatness = 0;
-    for (std::size_t i = 0; i < mesh.points.size() / 3; ++i)
+    double            depth = -1e300, flatness = 0;
+    std::vector<bool> used(mesh.points.size() / 3, false);
+    for (const unsigned v : mesh.tetrahedra)
+      used[v] = true;
+    for (std::size_t i = 0; i < used.size(); ++i)
       {
+        if (!used[i]) // a point of no tetrahedron (a landmark, a stray node)
+          continue;
         const Vector3 x     = mesh.point(i);
         const double  below = -dot(h,
                                   {{x[0] - base.centroid[0],

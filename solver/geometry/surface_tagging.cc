@@ -473,9 +473,9 @@ namespace solver::geometry
           std::to_string(n_untagged) + " of " +
             std::to_string(boundary.vertices.size()) +
             " boundary triangles have none of the surfaces' tags (the first "
-            "joins points " +
-            std::to_string(tri[0] + 1) + ", " + std::to_string(tri[1] + 1) +
-            ", " + std::to_string(tri[2] + 1) +
+            "joins " +
+            mesh.point_name(tri[0]) + ", " + mesh.point_name(tri[1]) + ", " +
+            mesh.point_name(tri[2]) +
             "): the tagged surfaces do not close the volume");
       }
     return tags;

@@ -125,6 +125,24 @@ namespace solver::geometry
     }
   } // namespace
 
+  std::string
+  TetrahedralMesh::point_name(const std::size_t i) const
+  {
+    return point_numbers.empty()
+             ? "point " + std::to_string(i + 1)
+             : (format.rfind("msh", 0) == 0 ? "node " : "point ") +
+                 std::to_string(point_numbers[i]);
+  }
+
+  std::string
+  TetrahedralMesh::tetrahedron_name(const std::size_t t) const
+  {
+    return tetrahedron_numbers.empty()
+             ? "tetrahedron " + std::to_string(t + 1)
+             : (format.rfind("msh", 0) == 0 ? "element " : "cell ") +
+                 std::to_string(tetrahedron_numbers[t]);
+  }
+
   std::size_t
   orient_tetrahedra(TetrahedralMesh &mesh)
   {
@@ -133,11 +151,10 @@ namespace solver::geometry
     const std::size_t n_points = mesh.points.size() / 3;
     for (std::size_t i = 0; i < mesh.points.size(); ++i)
       if (!std::isfinite(mesh.points[i]))
-        refuse("point " + std::to_string(i / 3 + 1) +
-               " has a non-finite coordinate");
+        refuse(mesh.point_name(i / 3) + " has a non-finite coordinate");
     for (std::size_t i = 0; i < mesh.tetrahedra.size(); ++i)
       if (mesh.tetrahedra[i] >= n_points)
-        refuse("tetrahedron " + std::to_string(i / 4 + 1) +
+        refuse(mesh.tetrahedron_name(i / 4) +
                " refers to a point the file does not have");
 
     std::vector<double> volume6(mesh.n_tetrahedra());
@@ -158,9 +175,8 @@ namespace solver::geometry
         ++n_negative;
     if (n_degenerate > 0)
       refuse(std::to_string(n_degenerate) +
-             " degenerate (zero-volume) tetrahedra (the first is "
-             "tetrahedron " +
-             std::to_string(first_degenerate + 1) + ")");
+             " degenerate (zero-volume) tetrahedra (the first is " +
+             mesh.tetrahedron_name(first_degenerate) + ")");
     // The majority's orientation is the file's convention.
     const bool        mirrored = 2 * n_negative > volume6.size();
     const std::size_t n_inverted =
@@ -172,8 +188,8 @@ namespace solver::geometry
           ++first;
         refuse(std::to_string(n_inverted) +
                " inverted tetrahedra, oriented against the other " +
-               std::to_string(volume6.size() - n_inverted) +
-               " (the first is tetrahedron " + std::to_string(first + 1) + ")");
+               std::to_string(volume6.size() - n_inverted) + " (the first is " +
+               mesh.tetrahedron_name(first) + ")");
       }
     if (mirrored)
       for (std::size_t t = 0; t < volume6.size(); ++t)
@@ -193,7 +209,33 @@ namespace solver::geometry
                       mesh.tetrahedra[4 * t + outward_faces[f][1]],
                       mesh.tetrahedra[4 * t + outward_faces[f][2]]}});
     std::vector<unsigned> ids, counts;
-    number_unique(keys, ids, counts);
+    const unsigned        n_faces = number_unique(keys, ids, counts);
+    // An inner face is seen from its two tetrahedra in opposite senses: its
+    // two outward vertex orders have opposite parities. The same parity
+    // twice is two tetrahedra on one side of it (overlapping, folded).
+    std::vector<unsigned> odd(n_faces, 0);
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      {
+        const std::size_t t = i / 4, f = i % 4;
+        const unsigned    a = mesh.tetrahedra[4 * t + outward_faces[f][0]],
+                       b    = mesh.tetrahedra[4 * t + outward_faces[f][1]],
+                       c    = mesh.tetrahedra[4 * t + outward_faces[f][2]];
+        odd[ids[i]] += ((a > b) + (a > c) + (b > c)) % 2;
+      }
+    std::size_t n_overlapping = 0, first_overlapping = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (counts[ids[i]] == 2 && odd[ids[i]] != 1 && n_overlapping++ == 0)
+        first_overlapping = i;
+    const auto points_of = [&](const std::array<unsigned, 3> &k) {
+      return mesh.point_name(k[0]) + ", " + mesh.point_name(k[1]) + ", " +
+             mesh.point_name(k[2]);
+    };
+    if (n_overlapping > 0)
+      refuse("overlapping tetrahedra: " + std::to_string(n_overlapping / 2) +
+             " faces have their two tetrahedra on the same side (the first "
+             "is " +
+             mesh.tetrahedron_name(first_overlapping / 4) + "'s face of " +
+             points_of(keys[first_overlapping]) + ")");
 
     BoundaryTriangles boundary;
     std::size_t       n_shared = 0, first_shared = 0;
@@ -210,11 +252,9 @@ namespace solver::geometry
         first_shared = i;
     if (n_shared > 0)
       {
-        const auto &k = keys[first_shared];
         refuse("a non-manifold mesh: faces shared by more than two "
-               "tetrahedra (the first joins points " +
-               std::to_string(k[0] + 1) + ", " + std::to_string(k[1] + 1) +
-               ", " + std::to_string(k[2] + 1) + ")");
+               "tetrahedra (the first joins " +
+               points_of(keys[first_shared]) + ")");
       }
 
     // Each boundary edge must have exactly two boundary triangles.
@@ -233,9 +273,9 @@ namespace solver::geometry
     if (n_bad > 0)
       refuse("an open or non-manifold boundary: " + std::to_string(n_bad) +
              " boundary edge uses are not shared by exactly two boundary "
-             "triangles (the first joins points " +
-             std::to_string(edges[first_bad][0] + 1) + " and " +
-             std::to_string(edges[first_bad][1] + 1) + ")");
+             "triangles (the first joins " +
+             mesh.point_name(edges[first_bad][0]) + " and " +
+             mesh.point_name(edges[first_bad][1]) + ")");
     std::vector<std::array<unsigned, 2>> users(n_edges, {{~0u, ~0u}});
     for (std::size_t i = 0; i < edges.size(); ++i)
       users[edge_ids[i]][users[edge_ids[i]][0] == ~0u ? 0 : 1] = i / 3;

@@ -25,13 +25,18 @@ namespace solver::geometry
     /// Quadratic elements of which the vertices were kept.
     std::size_t n_quadratic = 0;
     std::string format; ///< "msh 2.2", "msh 4.1", "vtu", "vtk"
+    /// The file's own numbers of the points and the tetrahedra, for
+    /// messages: a .msh's node and element tags, a VTK file's point and cell
+    /// ids (from 0, as ParaView shows them). Empty: counted from 1.
+    std::vector<std::size_t> point_numbers;
+    std::vector<std::size_t> tetrahedron_numbers;
 
     template <class Archive>
     void
     serialize(Archive &archive, const unsigned)
     {
       archive &points &tetrahedra &triangles &triangle_tags &point_tags
-        &tag_names &n_quadratic &format;
+        &tag_names &n_quadratic &format &point_numbers &tetrahedron_numbers;
     }
 
     std::size_t
@@ -39,6 +44,14 @@ namespace solver::geometry
     {
       return tetrahedra.size() / 4;
     }
+
+    /// "point 17" or "node 17": the file's own name of point @p i.
+    std::string
+    point_name(std::size_t i) const;
+
+    /// "tetrahedron 5" or "element 5": the file's name of tetrahedron @p t.
+    std::string
+    tetrahedron_name(std::size_t t) const;
 
     std::array<double, 3>
     point(const unsigned i) const
@@ -56,7 +69,7 @@ namespace solver::geometry
    * Throws core::InputError on "geometry/mesh file" for: no tetrahedra; a
    * non-finite coordinate; degenerate tetrahedra (volume below 1e-8 of the
    * mean); inverted ones (the other orientation than the majority), each
-   * with the count and the first (numbered from 1 in the file's order).
+   * with the count and the first (by the file's own number).
    * @return the number of tetrahedra reoriented.
    */
   std::size_t
@@ -72,9 +85,10 @@ namespace solver::geometry
 
   /**
    * Faces of exactly one tetrahedron. Throws core::InputError on
-   * "geometry/mesh file" for a face of more than two tetrahedra, or a
-   * boundary edge not shared by exactly two boundary triangles (an open or
-   * non-manifold boundary), with the count and the first.
+   * "geometry/mesh file" for a face of more than two tetrahedra, a face of
+   * two tetrahedra on the same side of it (overlapping), or a boundary edge
+   * not shared by exactly two boundary triangles (an open or non-manifold
+   * boundary), with the count and the first.
    */
   BoundaryTriangles
   find_boundary(const TetrahedralMesh &mesh);

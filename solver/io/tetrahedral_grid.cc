@@ -131,6 +131,8 @@ namespace solver::io
           }
         if (n_vertices == 3)
           triangle_cells.push_back(c);
+        else
+          result.tetrahedron_cells.push_back(c);
       }
     for (vtkIdType i = 0; i < n_points; ++i)
       all_points[i] = i;

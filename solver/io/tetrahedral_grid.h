@@ -15,6 +15,8 @@ namespace solver::io
     std::vector<double>   points;     ///< x y z per point, file units
     std::vector<unsigned> tetrahedra; ///< 4 point indices each
     std::vector<unsigned> triangles;  ///< 3 point indices each (tagged faces)
+    /// The VTK cell id of each tetrahedron (from 0), for messages.
+    std::vector<std::size_t> tetrahedron_cells;
     /// Cell arrays' first component on the triangles, in their order.
     std::map<std::string, std::vector<double>> triangle_data;
     /// Point arrays' first component.

@@ -168,7 +168,7 @@ heartloop_cli_test(mesh_own_heart EXIT 0
   PRESENT_MATCHES "\"import\": {\n +\"format\": \"vtu\",\n +\"points\": [0-9]+,\n +\"tetrahedra\": 2224,.*\"surface_tags\": \"automatic\".*\"long_axis_length_mm\": (86|85[.]99)")
 heartloop_cli_test(mesh_own_heart_in_wrong_units EXIT 2 ONE_LINE
   ARGS mesh ${DATA}/own_heart.prm --out ${WORK}/own_heart_units --set "geometry/mesh file=${OWN_HEART}" --set "geometry/mesh file scale=0.001"
-  STDERR "--set: entry 'geometry/mesh file scale': the heart is 0.086 mm from base to apex at 0.001 mm per file unit; a heart is 50 to 150 mm long: set 'mesh file scale' to 1\n"
+  STDERR "--set: entry 'geometry/mesh file scale': '[^']*own_heart.vtu': the heart is 0.086 mm from base to apex at 0.001 mm per file unit; a heart is 50 to 150 mm long: set 'mesh file scale' to 1\n"
   ABSENT ${WORK}/own_heart_units)
 heartloop_cli_test(mesh_write_tetrahedra_of_a_file EXIT 2 ONE_LINE
   ARGS mesh ${DATA}/own_heart.prm --set "geometry/mesh file=${OWN_HEART}" --write-tetrahedra ${WORK}/copy.vtu

@@ -341,8 +341,93 @@ TEST(TetrahedralImport, EveryFormatIsTaggedAsTheIdealized)
   solver::io::TetrahedralGrid mirrored = idealized_tetrahedra();
   for (std::size_t i = 0; i < mirrored.points.size(); i += 3)
     mirrored.points[i + 1] *= -1;
-  expect_areas_of_the_idealized(
-    imported_areas(written(mirrored, "mirrored.vtu")), "mirrored");
+  Triangulation mirrored_mesh(MPI_COMM_WORLD);
+  const auto    report =
+    BiventricleMesh(
+      parameters_with({{"source", "file"},
+                       {"mesh file", written(mirrored, "mirrored.vtu")},
+                       {"surface tags", "automatic"}}))
+      .create(mirrored_mesh);
+  ASSERT_TRUE(report.has_value());
+  EXPECT_EQ(report->n_reoriented, mirrored.tetrahedra.size() / 4);
+  expect_areas_of_the_idealized(areas(mirrored_mesh), "mirrored");
+
+  // Quadratic tetrahedra (gmsh type 11): their vertices are used.
+  solver::io::TetrahedralGrid quadratic = idealized_tetrahedra();
+  const std::size_t           n_points  = quadratic.points.size() / 3;
+  const std::string           file      = scratch_file("quadratic.msh");
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    {
+      std::ofstream out(file);
+      out.precision(17);
+      const std::size_t n_tets = quadratic.tetrahedra.size() / 4;
+      out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n"
+          << n_points + 6 * n_tets << '\n';
+      for (std::size_t i = 0; i < n_points; ++i)
+        out << i + 1 << ' ' << quadratic.points[3 * i] << ' '
+            << quadratic.points[3 * i + 1] << ' ' << quadratic.points[3 * i + 2]
+            << '\n';
+      // A midpoint node per tetrahedron edge (not shared: unused anyway).
+      const unsigned edges[6][2] = {
+        {0, 1}, {1, 2}, {2, 0}, {3, 0}, {3, 2}, {3, 1}};
+      for (std::size_t t = 0; t < n_tets; ++t)
+        for (const auto &e : edges)
+          {
+            out << n_points + 6 * t + (&e - edges) + 1;
+            for (unsigned d = 0; d < 3; ++d)
+              out << ' '
+                  << (quadratic
+                        .points[3 * quadratic.tetrahedra[4 * t + e[0]] + d] +
+                      quadratic
+                        .points[3 * quadratic.tetrahedra[4 * t + e[1]] + d]) /
+                       2;
+            out << '\n';
+          }
+      out << "$EndNodes\n$Elements\n" << n_tets << '\n';
+      for (std::size_t t = 0; t < n_tets; ++t)
+        {
+          out << t + 1 << " 11 2 1 1";
+          for (unsigned v = 0; v < 4; ++v)
+            out << ' ' << quadratic.tetrahedra[4 * t + v] + 1;
+          for (unsigned k = 0; k < 6; ++k)
+            out << ' ' << n_points + 6 * t + k + 1;
+          out << '\n';
+        }
+      out << "$EndElements\n";
+    }
+  MPI_Barrier(MPI_COMM_WORLD);
+  Triangulation quadratic_mesh(MPI_COMM_WORLD);
+  const auto    quadratic_report =
+    BiventricleMesh(parameters_with({{"source", "file"},
+                                     {"mesh file", file},
+                                     {"surface tags", "automatic"}}))
+      .create(quadratic_mesh);
+  ASSERT_TRUE(quadratic_report.has_value());
+  EXPECT_EQ(quadratic_report->n_quadratic, quadratic.tetrahedra.size() / 4);
+  expect_areas_of_the_idealized(areas(quadratic_mesh), "quadratic");
+}
+
+// The non-ellipsoidal heart of the coupled test (a smooth random field):
+// tagged automatically, its surfaces near the idealized ones, a septum found.
+TEST(TetrahedralImport, PerturbedHeartIsTagged)
+{
+  solver::io::TetrahedralGrid grid = idealized_tetrahedra();
+  perturb(grid);
+  Triangulation perturbed(MPI_COMM_WORLD);
+  const auto    report =
+    BiventricleMesh(
+      parameters_with({{"source", "file"},
+                       {"mesh file", written(grid, "perturbed.vtu")},
+                       {"surface tags", "automatic"}}))
+      .create(perturbed);
+  ASSERT_TRUE(report.has_value());
+  const auto found = areas(perturbed);
+  for (unsigned id = 0; id < boundary_id::n_ids; ++id)
+    EXPECT_NEAR(found[id], idealized_areas()[id], 0.1 * idealized_areas()[id])
+      << boundary_name(id);
+  EXPECT_GT(report->tags.wall_thickness[0],
+            1.5 * report->tags.wall_thickness[1]);
+  EXPECT_LT(report->frame.base_flatness, 1e-9);
 }
 
 TEST(TetrahedralImport, TagsFromPhysicalGroupsAndArrays)
@@ -473,14 +558,14 @@ TEST(TetrahedralImport, BadFilesAreRefusedWithTheEntryAndTheFirstCase)
     EXPECT_TRUE(says(file_error(written(inverted, "inverted.vtu")),
                      "1 inverted tetrahedra, oriented against the other " +
                        std::to_string(ideal.tetrahedra.size() / 4 - 1) +
-                       " (the first is tetrahedron 6)"));
+                       " (the first is cell 5)"));
   }
   {
     solver::io::TetrahedralGrid flat = ideal;
     flat.tetrahedra[4 * 3 + 3]       = flat.tetrahedra[4 * 3];
     EXPECT_TRUE(says(file_error(written(flat, "degenerate.vtu")),
                      "1 degenerate (zero-volume) tetrahedra (the first is "
-                     "tetrahedron 4)"));
+                     "cell 3)"));
   }
   {
     solver::io::TetrahedralGrid doubled = ideal;
@@ -488,8 +573,18 @@ TEST(TetrahedralImport, BadFilesAreRefusedWithTheEntryAndTheFirstCase)
                               ideal.tetrahedra.begin(),
                               ideal.tetrahedra.begin() + 4);
     EXPECT_TRUE(says(file_error(written(doubled, "doubled.vtu")),
+                     "faces have their two tetrahedra on the same side (the "
+                     "first is cell 0's face of point"));
+  }
+  {
+    // Three tetrahedra on one face: two of them on the same side of it.
+    solver::io::TetrahedralGrid three;
+    three.points = {
+      0, 0, 0, 60, 0, 0, 0, 60, 0, 0, 0, 60, 0, 0, -60, 10, 10, -90};
+    three.tetrahedra = {0, 1, 2, 3, 0, 2, 1, 4, 0, 2, 1, 5};
+    EXPECT_TRUE(says(file_error(written(three, "three.vtu")),
                      "a non-manifold mesh: faces shared by more than two "
-                     "tetrahedra"));
+                     "tetrahedra (the first joins point 0, point 1, point 2)"));
   }
   {
     // Two tetrahedra that share one edge and nothing else.
@@ -517,8 +612,8 @@ TEST(TetrahedralImport, BadFilesAreRefusedWithTheEntryAndTheFirstCase)
       }
     MPI_Barrier(MPI_COMM_WORLD);
     EXPECT_TRUE(says(file_error(box),
-                     "geometry/surface tags: a cavity cannot be found: "
-                     "without the base"));
+                     "geometry/surface tags: '" + box +
+                       "': a cavity cannot be found: without the base"));
     EXPECT_TRUE(says(file_error(box), "is 1 connected surface(s)"));
   }
   {
@@ -535,22 +630,23 @@ TEST(TetrahedralImport, BadFilesAreRefusedWithTheEntryAndTheFirstCase)
     values["tag array"]  = "surface";
     values["base group"] = "99";
     EXPECT_TRUE(says(file_error(file, values),
-                     "geometry/base group: array 'surface' has no value 99 (it "
-                     "has 10, 11, 12, 13, 14)"));
+                     "geometry/base group: '" + file +
+                       "': array 'surface' has no value 99 (it has 10, 11, 12, "
+                       "13, 14)"));
     EXPECT_TRUE(says(
       file_error(written_msh22(tagged,
                                std::vector<int>(tagged.triangles.size() / 3, 7),
                                {{7, "all"}},
                                "one_group.msh"),
                  {{"surface tags", "physical groups"}}),
-      "geometry/epicardium group: the mesh has no physical "
-      "group 'epicardium' of triangles (it has 'all')"));
+      "': the mesh has no physical group 'epicardium' of triangles (it has "
+      "'all')"));
   }
   {
     solver::io::TetrahedralGrid metres = ideal;
     transform(metres, rotation(), 1e-3);
     EXPECT_TRUE(says(file_error(written(metres, "metres.vtu")),
-                     "geometry/mesh file scale: the heart is 0.086 mm from "
+                     "': the heart is 0.086 mm from "
                      "base to apex at 1 mm per file unit; a heart is 50 to "
                      "150 mm long: set 'mesh file scale' to 1000 (a mesh in "
                      "metres)"));
