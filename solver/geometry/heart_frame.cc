@@ -3,6 +3,7 @@
 
 #include "solver/core/input_error.h"
 #include "solver/geometry/boundary_ids.h"
+#include "solver/geometry/triangle_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,13 +13,7 @@ namespace solver::geometry
 {
   namespace
   {
-    using Vector3 = std::array<double, 3>;
-
-    double
-    dot(const Vector3 &a, const Vector3 &b)
-    {
-      return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    }
+    using namespace vector3;
 
     Vector3
     unit(const Vector3 &a)
@@ -49,13 +44,10 @@ namespace solver::geometry
             continue;
           const auto   &tri = boundary.vertices[t];
           const Vector3 a = mesh.point(tri[0]), b = mesh.point(tri[1]),
-                        c    = mesh.point(tri[2]);
-          const Vector3 u    = {{b[0] - a[0], b[1] - a[1], b[2] - a[2]}};
-          const Vector3 v    = {{c[0] - a[0], c[1] - a[1], c[2] - a[2]}};
-          const Vector3 n    = {{(u[1] * v[2] - u[2] * v[1]) / 2,
-                                 (u[2] * v[0] - u[0] * v[2]) / 2,
-                                 (u[0] * v[1] - u[1] * v[0]) / 2}};
-          const double  area = std::sqrt(dot(n, n));
+                        c     = mesh.point(tri[2]);
+          const Vector3 twice = twice_area_vector(mesh, tri);
+          const Vector3 n     = {{twice[0] / 2, twice[1] / 2, twice[2] / 2}};
+          const double  area  = std::sqrt(dot(n, n));
           s.area += area;
           for (unsigned d = 0; d < 3; ++d)
             {

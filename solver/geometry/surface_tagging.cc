@@ -4,6 +4,7 @@
 
 #include "solver/core/input_error.h"
 #include "solver/geometry/boundary_ids.h"
+#include "solver/geometry/triangle_geometry.h"
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
@@ -19,15 +20,9 @@ namespace solver::geometry
 {
   namespace
   {
-    using Vector3 = std::array<double, 3>;
+    using namespace vector3;
 
     constexpr double degree = M_PI / 180;
-
-    double
-    dot(const Vector3 &a, const Vector3 &b)
-    {
-      return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    }
 
     /// Normal, area and centroid of each boundary triangle.
     struct TriangleGeometry
@@ -42,13 +37,9 @@ namespace solver::geometry
         for (const auto &tri : boundary.vertices)
           {
             const Vector3 a = mesh.point(tri[0]), b = mesh.point(tri[1]),
-                          c = mesh.point(tri[2]);
-            const Vector3 u = {{b[0] - a[0], b[1] - a[1], b[2] - a[2]}};
-            const Vector3 v = {{c[0] - a[0], c[1] - a[1], c[2] - a[2]}};
-            Vector3       n = {{u[1] * v[2] - u[2] * v[1],
-                                u[2] * v[0] - u[0] * v[2],
-                                u[0] * v[1] - u[1] * v[0]}};
-            const double  twice_area = std::sqrt(dot(n, n));
+                          c         = mesh.point(tri[2]);
+            Vector3      n          = twice_area_vector(mesh, tri);
+            const double twice_area = std::sqrt(dot(n, n));
             for (double &x : n)
               x /= twice_area;
             normal.push_back(n);

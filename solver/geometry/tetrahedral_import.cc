@@ -2,6 +2,7 @@
 #include "solver/geometry/tetrahedral_import.h"
 
 #include "solver/geometry/boundary_ids.h"
+#include "solver/geometry/triangle_geometry.h"
 
 #include <cmath>
 
@@ -42,12 +43,9 @@ namespace solver::geometry
       {
         const auto &tri = boundary.vertices[t];
         const auto  a = mesh.point(tri[0]), b = mesh.point(tri[1]),
-                   c      = mesh.point(tri[2]);
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        const double n[3] = {(u[1] * v[2] - u[2] * v[1]) / 2,
-                             (u[2] * v[0] - u[0] * v[2]) / 2,
-                             (u[0] * v[1] - u[1] * v[0]) / 2};
+                   c       = mesh.point(tri[2]);
+        const auto   twice = vector3::twice_area_vector(mesh, tri);
+        const double n[3]  = {twice[0] / 2, twice[1] / 2, twice[2] / 2};
         report.area[tags.ids[t]] +=
           std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
         const int ventricle = endocardium_ventricle(tags.ids[t]);

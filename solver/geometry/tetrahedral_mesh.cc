@@ -3,6 +3,7 @@
 #include "solver/geometry/tetrahedral_mesh.h"
 
 #include "solver/core/input_error.h"
+#include "solver/geometry/triangle_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,13 +13,7 @@ namespace solver::geometry
 {
   namespace
   {
-    using Vector3 = std::array<double, 3>;
-
-    Vector3
-    minus(const Vector3 &a, const Vector3 &b)
-    {
-      return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
-    }
+    using namespace vector3;
 
     double
     triple(const Vector3 &a, const Vector3 &b, const Vector3 &c)
