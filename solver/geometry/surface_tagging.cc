@@ -366,11 +366,13 @@ namespace solver::geometry
         int tag = 0;
         if (by_name)
           {
-            const auto found =
+            // (C++17 lambdas cannot capture a structured binding.)
+            const std::string &group = text;
+            const auto         found =
               std::find_if(mesh.tag_names.begin(),
                            mesh.tag_names.end(),
                            [&](const auto &n) {
-                             return n.second == text && present.count(n.first);
+                             return n.second == group && present.count(n.first);
                            });
             if (found == mesh.tag_names.end())
               throw core::InputError(entry,

@@ -51,7 +51,11 @@ heartloop_fuzz_target(gmsh_mesh DEALII
   SOURCES ${PROJECT_SOURCE_DIR}/solver/geometry/biventricle_mesh.cc
           ${PROJECT_SOURCE_DIR}/solver/geometry/biventricle_parameters.cc
           ${PROJECT_SOURCE_DIR}/solver/geometry/boundary_ids.cc
-  LIBRARIES heartloop_core ${GMSH_LIBRARY})
+          ${PROJECT_SOURCE_DIR}/solver/geometry/heart_frame.cc
+          ${PROJECT_SOURCE_DIR}/solver/geometry/surface_tagging.cc
+          ${PROJECT_SOURCE_DIR}/solver/geometry/tetrahedral_import.cc
+          ${PROJECT_SOURCE_DIR}/solver/geometry/tetrahedral_mesh.cc
+  LIBRARIES heartloop_core heartloop_io ${GMSH_LIBRARY})
 heartloop_fuzz_target(checkpoint_record DEALII
   SOURCES ${PROJECT_SOURCE_DIR}/app/run/checkpoint_record.cc
   LIBRARIES heartloop_core)

@@ -1,9 +1,11 @@
 // Feeds .msh files to BiventricleMesh::create with geometry/source = file:
 // our entry point for a user's mesh. The file is read by libgmsh's own
 // reader (gmsh::open, not instrumented: no coverage inside it); what is
-// fuzzed is our use of what gmsh returns (nodes, hexahedra, physical
-// groups) and the deal.II triangulation built from it. Seeds:
-// tests/cli/data/*.msh and a tagged unit cube (format 2.2).
+// fuzzed is our use of what gmsh returns (nodes, hexahedra or tetrahedra,
+// physical groups), the tetrahedral import (checks, split into hexahedra,
+// tags, heart frame) and the deal.II triangulation built from it. Seeds:
+// tests/cli/data/*.msh, a tagged unit cube and a tagged tetrahedron
+// (format 2.2).
 #include "solver/core/input_error.h"
 #include "solver/geometry/biventricle_mesh.h"
 #include "solver/geometry/biventricle_parameters.h"
@@ -56,6 +58,35 @@ $Elements
 $EndElements
 )";
 
+  /// One tetrahedron of heart size (mm), its four faces in the four
+  /// groups: the tetrahedral path (checks, split, tags, heart frame).
+  const char tagged_tetrahedron[] = R"($MeshFormat
+2.2 0 8
+$EndMeshFormat
+$PhysicalNames
+4
+2 1 "epicardium"
+2 2 "lv endocardium"
+2 3 "rv endocardium"
+2 4 "base"
+$EndPhysicalNames
+$Nodes
+4
+1 0 0 0
+2 80 0 0
+3 0 80 0
+4 0 0 -80
+$EndNodes
+$Elements
+5
+1 4 2 9 1 1 2 3 4
+2 2 2 1 1 1 2 4
+3 2 2 2 2 1 4 3
+4 2 2 3 3 2 3 4
+5 2 2 4 4 1 3 2
+$EndElements
+)";
+
   solver::geometry::BiventricleParameters
   file_parameters(const fs::path &file)
   {
@@ -81,6 +112,7 @@ LLVMFuzzerInitialize(int *argc, char ***argv)
   if (const fs::path seeds = fuzz_support::seed_folder(); !seeds.empty())
     {
       std::ofstream(seeds / "tagged_cube.msh") << tagged_cube;
+      std::ofstream(seeds / "tagged_tetrahedron.msh") << tagged_tetrahedron;
       std::exit(0);
     }
   return 0;
