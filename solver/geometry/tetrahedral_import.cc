@@ -1,10 +1,13 @@
 // Scale, check, tag, frame, split; the figures of mesh_report.json.
 #include "solver/geometry/tetrahedral_import.h"
 
+#include "solver/core/input_error.h"
 #include "solver/geometry/boundary_ids.h"
 #include "solver/geometry/triangle_geometry.h"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace solver::geometry
 {
@@ -53,6 +56,28 @@ namespace solver::geometry
           report.cavity_volume[ventricle] -=
             ((a[2] + b[2] + c[2]) / 3 - base_z) * n[2] * 1e-3; // mm^3 -> mL
       }
+
+    // An endocardium that faces away from its cavity, or a group that is not
+    // the cavity's wall, encloses none with the base's plane: the volume
+    // constraints (paper Sec. 2.2.4) would have nothing to hold.
+    for (const int ventricle : {0, 1})
+      if (!(report.cavity_volume[ventricle] > 0))
+        {
+          std::ostringstream message;
+          message << "the " << (ventricle == 0 ? "LV" : "RV")
+                  << " endocardium closes no cavity with the base (it encloses "
+                  << std::fixed << std::setprecision(1)
+                  << report.cavity_volume[ventricle]
+                  << " mL): its triangles must bound the cavity, the base "
+                     "close it";
+          throw core::InputError(parameters.surface_tags ==
+                                     BiventricleParameters::Tags::automatic
+                                   ? "geometry/surface tags"
+                                 : ventricle == 0
+                                   ? "geometry/lv endocardium group"
+                                   : "geometry/rv endocardium group",
+                                 message.str());
+        }
 
     result.hexahedra = split_into_hexahedra(mesh, boundary, tags.ids);
     tags.ids.clear();

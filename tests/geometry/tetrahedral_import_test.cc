@@ -643,6 +643,29 @@ TEST(TetrahedralImport, BadFilesAreRefusedWithTheEntryAndTheFirstCase)
       "'all')"));
   }
   {
+    // The epicardium and the LV endocardium swapped: the "LV endocardium"
+    // faces away from the heart and closes no cavity.
+    solver::io::TetrahedralGrid swapped = ideal;
+    std::vector<int>            groups;
+    for (const int id : add_tagged_triangles(swapped))
+      groups.push_back(id + 1);
+    std::map<int, std::string> names;
+    for (unsigned id = 0; id < boundary_id::n_ids; ++id)
+      names[id + 1] = "surface " + std::to_string(id);
+    EXPECT_TRUE(says(
+      file_error(written_msh22(swapped, groups, names, "swapped.msh"),
+                 {{"surface tags", "physical groups"},
+                  {"epicardium group", "surface 1"},
+                  {"lv endocardium group", "surface 0"},
+                  {"rv endocardium group", "surface 2"},
+                  {"rv septum group", "surface 3"},
+                  {"base group", "surface 4"}}),
+      "geometry/lv endocardium group: '" +
+        scratch_file("swapped.msh").string() +
+        "': the LV endocardium closes no cavity with the base (it encloses "
+        "-"));
+  }
+  {
     solver::io::TetrahedralGrid metres = ideal;
     transform(metres, rotation(), 1e-3);
     EXPECT_TRUE(says(file_error(written(metres, "metres.vtu")),
