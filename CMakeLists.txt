@@ -143,6 +143,7 @@ add_library(heartloop_geometry STATIC
   solver/geometry/boundary_ids.cc
   solver/geometry/boundary_surface.cc
   solver/geometry/cavity_volume.cc
+  solver/geometry/coarse_cell_ordering.cc
   solver/geometry/heart_frame.cc
   solver/geometry/mesh_quality.cc
   solver/geometry/surface_tagging.cc
@@ -150,6 +151,12 @@ add_library(heartloop_geometry STATIC
   solver/geometry/tetrahedral_mesh.cc)
 heartloop_setup_dealii_target(heartloop_geometry)
 target_link_libraries(heartloop_geometry heartloop_core ${GMSH_LIBRARY})
+# deal.II 9.4's coarse-cell ordering replaced by the same, fast one in the
+# executables that link this object (solver/geometry/coarse_cell_ordering.h).
+add_library(heartloop_coarse_cell_ordering_override OBJECT
+  solver/geometry/coarse_cell_ordering_override.cc)
+heartloop_setup_dealii_target(heartloop_coarse_cell_ordering_override)
+target_link_libraries(heartloop_coarse_cell_ordering_override heartloop_geometry)
 
 add_library(heartloop_fibers STATIC
   solver/fibers/bayer_method.cc

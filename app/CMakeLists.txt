@@ -84,4 +84,4 @@ add_executable(heartloop main.cc)
 heartloop_setup_dealii_target(heartloop)
 # build/heartloop, where the README and scripts/ find it.
 set_target_properties(heartloop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(heartloop heartloop_app_commands)
+target_link_libraries(heartloop heartloop_app_commands heartloop_coarse_cell_ordering_override)

@@ -52,7 +52,8 @@ heartloop_unit_test(core_tests DEALII ON
 
 heartloop_unit_test(geometry_tests MPI
   SOURCES geometry/geometry_test.cc geometry/tetrahedral_import_test.cc
-  LIBRARIES heartloop_fibers heartloop_geometry)
+          geometry/coarse_cell_ordering_test.cc
+  LIBRARIES heartloop_fibers heartloop_geometry heartloop_coarse_cell_ordering_override ${CMAKE_DL_LIBS})
 # The same tests on two ranks (the finest mesh only on one, for time).
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
 add_test(NAME geometry.two_ranks
