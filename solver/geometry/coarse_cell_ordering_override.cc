@@ -14,15 +14,31 @@
 
 #include <deal.II/lac/sparsity_tools.h>
 
+#include <atomic>
+
+namespace
+{
+  std::atomic<unsigned long> n_overridden{0};
+}
+
+unsigned long
+solver::geometry::coarse_cell_orderings_overridden()
+{
+  return n_overridden;
+}
+
 #if DEAL_II_VERSION_MAJOR == 9 && DEAL_II_VERSION_MINOR == 4
 namespace dealii::SparsityTools
 {
-  void
+  // Default visibility: in the executable's dynamic symbol table whatever
+  // the compiler's default, so the library's calls can bind to it.
+  __attribute__((visibility("default"))) void
   reorder_hierarchical(
     const DynamicSparsityPattern                   &connectivity,
     std::vector<DynamicSparsityPattern::size_type> &renumbering)
   {
     renumbering = solver::geometry::hierarchical_ordering(connectivity);
+    ++n_overridden;
   }
 } // namespace dealii::SparsityTools
 #endif

@@ -70,9 +70,13 @@ namespace solver::geometry
                   << report.cavity_volume[ventricle]
                   << " mL): its triangles must bound the cavity, the base "
                      "close it";
-          throw core::InputError(parameters.surface_tags ==
-                                     BiventricleParameters::Tags::automatic
-                                   ? "geometry/surface tags"
+          const bool automatic =
+            parameters.surface_tags == BiventricleParameters::Tags::automatic;
+          if (ventricle == 1 && !automatic &&
+              !parameters.rv_septum_group.empty())
+            message << " (the RV's are those of 'rv endocardium group' and "
+                       "'rv septum group')";
+          throw core::InputError(automatic ? "geometry/surface tags"
                                  : ventricle == 0
                                    ? "geometry/lv endocardium group"
                                    : "geometry/rv endocardium group",

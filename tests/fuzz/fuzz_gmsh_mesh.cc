@@ -2,8 +2,8 @@
 // our entry point for a user's mesh. The file is read by libgmsh's own
 // reader (gmsh::open, not instrumented: no coverage inside it); what is
 // fuzzed is our use of what gmsh returns (nodes, hexahedra or tetrahedra,
-// physical groups), the tetrahedral import (checks, split into hexahedra,
-// tags, heart frame) and the deal.II triangulation built from it. Seeds:
+// physical groups), the tetrahedral import (checks, tags, heart frame) and
+// the deal.II triangulation built from it. Seeds:
 // tests/cli/data/*.msh, a tagged unit cube and a tagged tetrahedron
 // (format 2.2).
 #include "solver/core/input_error.h"
@@ -59,7 +59,8 @@ $EndElements
 )";
 
   /// One tetrahedron of heart size (mm), its four faces in the four
-  /// groups: the tetrahedral path (checks, split, tags, heart frame).
+  /// groups: the tetrahedral path (checks, tags, heart frame; its
+  /// endocardia close no cavity, so it is refused before the split).
   const char tagged_tetrahedron[] = R"($MeshFormat
 2.2 0 8
 $EndMeshFormat

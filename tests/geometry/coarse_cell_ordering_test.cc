@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 
 #if DEAL_II_VERSION_MAJOR == 9 && DEAL_II_VERSION_MINOR == 4
 
@@ -52,8 +53,11 @@ namespace
   Numbering
   library_ordering(const DynamicSparsityPattern &graph)
   {
+    const Reorder library = library_reorder();
+    if (library == nullptr)
+      throw std::runtime_error("deal.II's reorder_hierarchical not found");
     Numbering numbering(graph.n_rows());
-    library_reorder()(graph, numbering);
+    library(graph, numbering);
     return numbering;
   }
 
@@ -110,6 +114,17 @@ TEST(CoarseCellOrdering, TheLibraryCallsHeartloopsDefinition)
   ASSERT_NE(dladdr(reinterpret_cast<void *>(library), &info), 0);
   EXPECT_NE(std::string(info.dli_fname).find("deal"), std::string::npos)
     << info.dli_fname;
+
+  // The library's own call (a library linked with -Bsymbolic-functions
+  // would bind it inside and pass the lookups above).
+  const unsigned long before =
+    solver::geometry::coarse_cell_orderings_overridden();
+  dealii::parallel::distributed::Triangulation<3> brick(MPI_COMM_WORLD);
+  dealii::GridGenerator::subdivided_hyper_rectangle(brick,
+                                                    {3, 2, 2},
+                                                    dealii::Point<3>(),
+                                                    dealii::Point<3>(3, 2, 2));
+  EXPECT_EQ(solver::geometry::coarse_cell_orderings_overridden(), before + 1);
 }
 
 TEST(CoarseCellOrdering, SameAsTheLibraryOnRandomGraphs)
@@ -161,6 +176,15 @@ TEST(CoarseCellOrdering, SameAsTheLibraryOnMeshCellGraphs)
                      {"mesh file", written(heart, "ordering.vtu")}}))
     .create(imported);
   expect_same(imported, "perturbed tetrahedral heart");
+}
+
+#else
+
+TEST(CoarseCellOrdering, OnlyForDealII94)
+{
+  GTEST_SKIP() << "hierarchical_ordering reproduces deal.II 9.4's ordering; "
+                  "this deal.II is "
+               << DEAL_II_PACKAGE_VERSION << ": the override is not built";
 }
 
 #endif
