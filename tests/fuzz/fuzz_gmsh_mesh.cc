@@ -22,10 +22,8 @@ namespace fs = std::filesystem;
 
 namespace
 {
-  /// One unit hexahedron, its six faces in the four groups the parameters
-  /// name by default: a mesh the reader accepts (gmsh's own box meshes are
-  /// half a megabyte, too slow an input).
-  const char tagged_cube[] = R"($MeshFormat
+  /// The seeds' format and the four groups the parameters name by default.
+  const char tagged_header[] = R"($MeshFormat
 2.2 0 8
 $EndMeshFormat
 $PhysicalNames
@@ -35,7 +33,12 @@ $PhysicalNames
 2 3 "rv endocardium"
 2 4 "base"
 $EndPhysicalNames
-$Nodes
+)";
+
+  /// One unit hexahedron, its six faces in the four groups the parameters
+  /// name by default: a mesh the reader accepts (gmsh's own box meshes are
+  /// half a megabyte, too slow an input).
+  const char tagged_cube[] = R"($Nodes
 8
 1 0 0 1
 2 1 0 1
@@ -61,17 +64,7 @@ $EndElements
   /// One tetrahedron of heart size (mm), its four faces in the four
   /// groups: the tetrahedral path (checks, tags, heart frame; its
   /// endocardia close no cavity, so it is refused before the split).
-  const char tagged_tetrahedron[] = R"($MeshFormat
-2.2 0 8
-$EndMeshFormat
-$PhysicalNames
-4
-2 1 "epicardium"
-2 2 "lv endocardium"
-2 3 "rv endocardium"
-2 4 "base"
-$EndPhysicalNames
-$Nodes
+  const char tagged_tetrahedron[] = R"($Nodes
 4
 1 0 0 0
 2 80 0 0
@@ -112,8 +105,9 @@ LLVMFuzzerInitialize(int *argc, char ***argv)
   fuzz_support::clean_scratch_at_exit();
   if (const fs::path seeds = fuzz_support::seed_folder(); !seeds.empty())
     {
-      std::ofstream(seeds / "tagged_cube.msh") << tagged_cube;
-      std::ofstream(seeds / "tagged_tetrahedron.msh") << tagged_tetrahedron;
+      std::ofstream(seeds / "tagged_cube.msh") << tagged_header << tagged_cube;
+      std::ofstream(seeds / "tagged_tetrahedron.msh")
+        << tagged_header << tagged_tetrahedron;
       std::exit(0);
     }
   return 0;
